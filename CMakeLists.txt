@@ -1,0 +1,94 @@
+cmake_minimum_required(VERSION 3.16)
+
+# The version lives in include/travkit/version.hpp only; read it from there.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/travkit/version.hpp" _travkit_version_lines
+     REGEX "^#define TRAVKIT_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(_line IN LISTS _travkit_version_lines)
+  string(REGEX REPLACE "^#define TRAVKIT_VERSION_([A-Z]+) ([0-9]+)$" "\\1;\\2" _pair "${_line}")
+  list(GET _pair 0 _part)
+  list(GET _pair 1 _number)
+  set(_travkit_version_${_part} ${_number})
+endforeach()
+
+# C is enabled because PCL's CMake config (through VTK::mpi) needs it.
+project(travkit
+  VERSION ${_travkit_version_MAJOR}.${_travkit_version_MINOR}.${_travkit_version_PATCH}
+  DESCRIPTION "Header-only building blocks for 2.5D indoor mapping on low-cost robots"
+  LANGUAGES C CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(TRAVKIT_IS_TOP_LEVEL ON)
+else()
+  set(TRAVKIT_IS_TOP_LEVEL OFF)
+endif()
+
+option(TRAVKIT_BUILD_TESTS "Build travkit's tests" ${TRAVKIT_IS_TOP_LEVEL})
+option(TRAVKIT_BUILD_BENCHMARKS "Build travkit's benchmarks" ${TRAVKIT_IS_TOP_LEVEL})
+option(TRAVKIT_BUILD_EXAMPLES "Build travkit's examples" ${TRAVKIT_IS_TOP_LEVEL})
+option(TRAVKIT_INSTALL "Generate travkit's install rules" ${TRAVKIT_IS_TOP_LEVEL})
+option(TRAVKIT_WERROR "Treat warnings as errors in travkit's own tests, benchmarks and examples" OFF)
+set(TRAVKIT_WITH_PCL AUTO CACHE STRING "Build the travkit::pcl adapter target: AUTO, ON or OFF")
+set(TRAVKIT_WITH_OCTOMAP AUTO CACHE STRING "Build the travkit::octomap adapter target: AUTO, ON or OFF")
+set_property(CACHE TRAVKIT_WITH_PCL PROPERTY STRINGS AUTO ON OFF)
+set_property(CACHE TRAVKIT_WITH_OCTOMAP PROPERTY STRINGS AUTO ON OFF)
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(travkit INTERFACE)
+add_library(travkit::travkit ALIAS travkit)
+target_include_directories(travkit INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(travkit INTERFACE cxx_std_17)
+target_link_libraries(travkit INTERFACE Eigen3::Eigen)
+
+# Optional adapters: each is looked for only when not switched OFF, and the
+# same functions build the targets here and in the installed package config.
+include(cmake/travkitComponents.cmake)
+travkit_find_optional(PCL "${TRAVKIT_WITH_PCL}" COMPONENTS common io)
+if(PCL_FOUND)
+  add_library(travkit_pcl INTERFACE)
+  add_library(travkit::pcl ALIAS travkit_pcl)
+  travkit_link_pcl(travkit_pcl)
+endif()
+travkit_find_optional(octomap "${TRAVKIT_WITH_OCTOMAP}")
+if(octomap_FOUND)
+  add_library(travkit_octomap INTERFACE)
+  add_library(travkit::octomap ALIAS travkit_octomap)
+  travkit_link_octomap(travkit_octomap)
+endif()
+
+if(TRAVKIT_BUILD_TESTS OR TRAVKIT_BUILD_BENCHMARKS OR TRAVKIT_BUILD_EXAMPLES)
+  include(cmake/travkitWarnings.cmake)
+endif()
+
+if(TRAVKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TRAVKIT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(TRAVKIT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(TRAVKIT_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(TRAVKIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/travkit)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS travkit EXPORT travkitTargets)
+  install(EXPORT travkitTargets NAMESPACE travkit:: DESTINATION ${TRAVKIT_CMAKE_DIR})
+  configure_package_config_file(cmake/travkitConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/travkitConfig.cmake
+    INSTALL_DESTINATION ${TRAVKIT_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/travkitConfigVersion.cmake
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  install(FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/travkitConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/travkitConfigVersion.cmake
+    cmake/travkitComponents.cmake
+    DESTINATION ${TRAVKIT_CMAKE_DIR})
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/travkit)
+endif()

@@ -1,0 +1,18 @@
+find_package(PNG REQUIRED)
+
+add_library(travkit_example_common STATIC common/png_writer.cpp)
+target_include_directories(travkit_example_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(travkit_example_common PUBLIC travkit::travkit PRIVATE PNG::PNG travkit_warnings)
+
+# travkit_add_example(<name> <source>): an example program linked like a user's.
+function(travkit_add_example name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE travkit::travkit travkit_example_common travkit_warnings)
+  set_property(GLOBAL APPEND PROPERTY TRAVKIT_EXAMPLES ${name})
+endfunction()
+
+travkit_add_example(render_scenes render_scenes.cpp)
+
+# `cmake --build . --target examples` builds every example (used by scripts/demo).
+get_property(_travkit_examples GLOBAL PROPERTY TRAVKIT_EXAMPLES)
+add_custom_target(examples DEPENDS ${_travkit_examples})

@@ -1,0 +1,227 @@
+#pragma once
+#include <array>
+#include <cmath>
+#include <memory>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <type_traits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "travkit/core/cloud_traits.hpp"
+#include "travkit/core/laser_scan.hpp"
+#include "travkit/core/pointcloud2_view.hpp"
+#include "travkit/pff/angle_bins.hpp"
+#include "travkit/pff/bin_accumulator.hpp"
+#include "travkit/pff/chunk_kernel.hpp"
+#include "travkit/pff/frame_stats.hpp"
+#include "travkit/pff/params.hpp"
+#include "travkit/pff/point_transform.hpp"
+#include "travkit/pff/scan_conversion.hpp"
+#include "travkit/pff/vertical_bands.hpp"
+
+namespace travkit::pff {
+
+/// The Point-cloud Fast Filter (paper 000, Sec. III): one pass over a cloud
+/// of any type travkit reads, with the sensor-to-base transform (and, given
+/// an IMU gravity vector, the tilt correction of paper 001 Sec. V-B) fused
+/// into the loop, then the virtual walls and the scan.
+///
+///     travkit::pff::Filter pff(params);
+///     const travkit::LaserScan& scan = pff.process(cloud, stamp);
+///
+/// The filter owns its buffers: once a frame of a given size has been seen,
+/// process() allocates nothing for frames up to that size.
+class Filter {
+ public:
+  /// \throw travkit::Error when params.validate() does.
+  explicit Filter(const PffParams& params)
+      : params_((params.validate(), params)), bins_(params.fov_deg, params.resolution_deg),
+        bands_(VerticalBands::from(params)), transform_(PointTransform::from(params.T_base_sensor)) {}
+
+  [[nodiscard]] const PffParams& params() const noexcept { return params_; }
+  [[nodiscard]] const AngleBins& bins() const noexcept { return bins_; }
+
+  /// Filters one cloud into a scan stamped `stamp` [s]. The reference stays
+  /// valid until the next call.
+  template <class Cloud>
+  const LaserScan& process(const Cloud& cloud, double stamp = 0.0) {
+    transform_ = PointTransform::from(params_.T_base_sensor);
+    return run(cloud, stamp);
+  }
+
+  /// The same, levelled first: `gravity_in_sensor` is the accelerometer's
+  /// specific force at rest in the sensor frame (pointing up, any unit), so
+  /// roll and pitch come from the IMU, yaw and translation from T_base_sensor.
+  /// \throw travkit::Error for a zero or non-finite gravity vector.
+  template <class Cloud>
+  const LaserScan& process(const Cloud& cloud, double stamp, const Eigen::Vector3f& gravity_in_sensor) {
+    transform_ = PointTransform::levelled(params_.T_base_sensor, gravity_in_sensor);
+    return run(cloud, stamp);
+  }
+
+  [[nodiscard]] const LaserScan& scan() const noexcept { return scan_; }
+  [[nodiscard]] const FrameStats& stats() const noexcept { return stats_; }
+  /// The paper's ScanVector of the last scan (allocates: not for the hot path).
+  [[nodiscard]] std::vector<float> scan_vector() const { return to_scan_vector(scan_, params_.resolution_deg); }
+  /// Per beam, the index of the input point that gave its range, or
+  /// BinAccumulator::kNoPoint / kVirtualWall.
+  [[nodiscard]] const std::vector<std::uint32_t>& winners() const noexcept { return accumulator_.winners(); }
+  /// The transform used by the last frame (sensor -> base, levelled if asked).
+  [[nodiscard]] const PointTransform& transform() const noexcept { return transform_; }
+
+  /// Stage 1 alone, for pictures and tests: where a sensor-frame point ends
+  /// up and why. `bin` is AngleBins::kOutside unless the point reaches stage 2.
+  struct Classified {
+    Eigen::Vector3f base;
+    Band band;
+    std::uint32_t bin;
+    bool in_range;
+  };
+  [[nodiscard]] Classified classify(float x, float y, float z) const noexcept {
+    const Eigen::Vector3f p = transform_.apply(x, y, z);
+    const float d2 = p.x() * p.x() + p.y() * p.y();
+    const bool in_range = d2 >= range_min_d2() && d2 <= range_max_d2();
+    const Band band = p.allFinite() ? bands_.classify(p.z()) : Band::kInvalid;
+    const bool kept = band == Band::kObstacle || band == Band::kFloor || band == Band::kHole;
+    return {p, band, kept && in_range ? bins_.bin_of(p.x(), p.y()) : AngleBins::kOutside, in_range};
+  }
+
+ private:
+  float range_min_d2() const noexcept { return params_.range_min_m * params_.range_min_m; }
+  float range_max_d2() const noexcept { return params_.range_max_m * params_.range_max_m; }
+
+  template <class Cloud>
+  const LaserScan& run(const Cloud& cloud, double stamp) {
+    const std::size_t n = cloud_size(cloud);
+    stats_ = FrameStats{};
+    stats_.input_points = n;
+    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0);
+    counts_.fill(0);
+    setup_ = ChunkKernel::Setup{transform_,
+                                range_min_d2(),
+                                range_max_d2(),
+                                params_.robot_height_m,
+                                params_.min_obstacle_height_m,
+                                params_.floor_tolerance_m,
+                                params_.hole_depth_m,
+                                params_.detect_holes,
+                                bins_.full_circle(),
+                                bins_.angle_min_f(),
+                                bins_.inv_increment_f(),
+                                bins_.half_fov_f()};
+
+    // Points are gathered into blocks of structure-of-arrays; each full
+    // block runs through the vectorised stage 1, then its kept points are
+    // binned and accumulated.
+    std::size_t filled = 0, first = 0;
+    ChunkKernel& k = *kernel_;
+    for_each_point(cloud, [&](std::size_t, float x, float y, float z) {
+      k.x[filled] = x;
+      k.y[filled] = y;
+      k.z[filled] = z;
+      if (++filled == ChunkKernel::kSize) {
+        accumulate_block(first, filled);
+        first += filled;
+        filled = 0;
+      }
+    });
+    if (filled > 0) accumulate_block(first, filled);
+
+    stats_.dropped_invalid = counts_[int(PointCode::kInvalid)];
+    stats_.dropped_range = counts_[int(PointCode::kRange)];
+    stats_.dropped_height = counts_[int(PointCode::kHeight)];
+    stats_.dropped_fov = counts_[int(PointCode::kFov)];
+    stats_.floor_points = counts_[int(PointCode::kFloor)] + counts_[int(PointCode::kFloorOnly)];
+    stats_.obstacle_points = counts_[int(PointCode::kObstacle)];
+    stats_.hole_points = counts_[int(PointCode::kHole)];
+    if (params_.detect_holes) {
+      const auto [hole_bins, wall_bins] = accumulator_.place_walls(params_);
+      stats_.hole_bins = hole_bins;
+      stats_.wall_bins = wall_bins;
+    }
+    stats_.filled_bins = write_laser_scan(bins_, accumulator_, params_, stamp, scan_);
+    write_intensities(cloud);
+    return scan_;
+  }
+
+  /// Stage 2 for one block after stage 1 ran over it: the bin of each kept
+  /// point, then the nearest obstacle, hole votes and floor border.
+  void accumulate_block(std::size_t first, std::size_t count) {
+    ChunkKernel& k = *kernel_;
+    k.run(setup_);
+    // Four interleaved histograms: consecutive points usually share a code,
+    // and one counter would make every increment wait for the previous one.
+    std::uint32_t histogram[4][kPointCodes] = {};
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto code = static_cast<PointCode>(k.code[i]);
+      if (code < PointCode::kObstacle) {
+        const bool invalid = code == PointCode::kRange &&
+                             !(std::isfinite(k.x[i]) && std::isfinite(k.y[i]) && std::isfinite(k.z[i]));
+        ++histogram[i & 3][std::size_t(invalid ? PointCode::kInvalid : code)];
+        continue;
+      }
+      const std::uint32_t bin = bins_.bin_from_u(k.u[i], k.bx[i], k.by[i]);
+      if (bin == AngleBins::kOutside) {
+        ++histogram[i & 3][std::size_t(PointCode::kFov)];
+        continue;
+      }
+      ++histogram[i & 3][std::size_t(code)];
+      if (code == PointCode::kObstacle) {
+        accumulator_.add_obstacle(bin, k.d2[i], static_cast<std::uint32_t>(first + i));
+      } else if (code == PointCode::kFloor) {
+        accumulator_.add_floor(bin, k.d2[i]);
+      } else {
+        const Eigen::Vector3f p = transform_.apply(k.x[i], k.y[i], k.z[i]);
+        const Eigen::Vector3f sensor = transform_.translation();
+        accumulator_.add_hole(bin, k.d2[i], floor_crossing_d2(sensor.head<2>(), sensor.z(), p));
+      }
+    }
+    for (const auto& h : histogram)
+      for (int c = 0; c < kPointCodes; ++c) counts_[std::size_t(c)] += h[c];
+  }
+
+  /// Squared horizontal distance from the base origin to where the ray from
+  /// the sensor to hole point p crosses the floor plane z = 0: the farthest
+  /// the floor edge can be, since the ray met no floor before going under it.
+  static float floor_crossing_d2(const Eigen::Vector2f& sensor_xy, float sensor_z, const Eigen::Vector3f& p) noexcept {
+    if (!(sensor_z > 0.0f)) return p.x() * p.x() + p.y() * p.y();
+    const float t = sensor_z / (sensor_z - p.z());
+    const Eigen::Vector2f c = sensor_xy + t * (p.head<2>() - sensor_xy);
+    return c.squaredNorm();
+  }
+
+  template <class Cloud>
+  void write_intensities(const Cloud& cloud) {
+    scan_.intensities.clear();
+    if constexpr (std::is_same_v<Cloud, PointCloud2View>) {
+      if (params_.intensity_field.empty()) return;
+      const FieldAccessor field = cloud.field(params_.intensity_field);
+      scan_.intensities.resize(scan_.ranges.size(), 0.0f);
+      const auto& winners = accumulator_.winners();
+      for (std::size_t b = 0; b < winners.size(); ++b) {
+        if (winners[b] < cloud.size()) {
+          scan_.intensities[b] = field.read(cloud.point_bytes(winners[b] / cloud.width(), winners[b] % cloud.width()));
+        }
+      }
+    }
+  }
+
+
+  PffParams params_;
+  AngleBins bins_;
+  VerticalBands bands_;
+  PointTransform transform_;
+  BinAccumulator accumulator_;
+  // Heap-allocated once: three kilobyte-sized blocks are too big for some
+  // robots' thread stacks and keep the Filter itself small and movable.
+  std::unique_ptr<ChunkKernel> kernel_ = std::make_unique<ChunkKernel>();
+  ChunkKernel::Setup setup_{};
+  std::array<std::uint64_t, kPointCodes> counts_{};
+  FrameStats stats_;
+  LaserScan scan_;
+};
+
+}  // namespace travkit::pff

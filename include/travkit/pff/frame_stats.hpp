@@ -1,0 +1,23 @@
+#pragma once
+#include <cstdint>
+
+namespace travkit::pff {
+
+/// What one frame did, point by point. Each input point is counted once, by
+/// the first test it fails, in this order: invalid, range, height, field of
+/// view; the rest are floor, obstacle or hole points.
+struct FrameStats {
+  std::uint64_t input_points = 0;
+  std::uint64_t dropped_invalid = 0;  ///< NaN or inf coordinate (or zero depth in a depth image)
+  std::uint64_t dropped_range = 0;    ///< horizontal distance outside [range_min_m, range_max_m]
+  std::uint64_t dropped_height = 0;   ///< above h_r, or in the ground-clearance band
+  std::uint64_t dropped_fov = 0;      ///< angle outside [-theta/2, theta/2]
+  std::uint64_t floor_points = 0;     ///< in the floor band
+  std::uint64_t obstacle_points = 0;  ///< in the obstacle band
+  std::uint64_t hole_points = 0;      ///< below the floor by more than hole_depth_m
+  std::uint32_t hole_bins = 0;        ///< bins holding at least min_hole_points hole points
+  std::uint32_t wall_bins = 0;        ///< bins whose range is a virtual wall
+  std::uint32_t filled_bins = 0;      ///< bins with a range (obstacle or wall)
+};
+
+}  // namespace travkit::pff

@@ -1,0 +1,116 @@
+#pragma once
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "travkit/core/error.hpp"
+#include "travkit/core/pose.hpp"
+
+namespace travkit::pff {
+
+/// What a beam with nothing in its angle bin reports (REP-117 allows both
+/// +inf and NaN; some 2D SLAM packages want a finite value instead).
+enum class NoReturn {
+  kInfinity,          ///< +inf: "nothing within range_max" (REP-117)
+  kRangeMaxPlusOne,   ///< range_max_m + 1 m: finite, still above range_max so never an obstacle
+  kNaN,               ///< NaN: "no valid measurement"
+};
+
+/// Where the virtual wall of a hole bin goes when no floor was seen before
+/// the hole in that bin (the sensor cannot see the floor in front of it).
+enum class StairWallPolicy {
+  kAtFloorCrossing,  ///< where the ray to the nearest hole point crosses the floor plane z = 0
+  kFixedDistance,    ///< at fixed_wall_distance_m, "directly in front of the robot" (paper 000)
+};
+
+/// Parameters of the Point-cloud Fast Filter (paper 000, Sec. III). Heights
+/// are in the base frame (z = 0 on the floor); horizontal distances and
+/// angles are measured in the base frame around its z axis, which is also
+/// the frame of the output scan.
+struct PffParams {
+  // Vertical filter (Fig. 3a).
+  float robot_height_m = 0.40f;          ///< h_r [m]: points above it cannot touch the robot
+  Pose3f T_base_sensor = make_pose(0.0f, 0.0f, 0.40f);  ///< sensor pose; its z is the paper's h_f [m]
+  float floor_tolerance_m = 0.03f;       ///< [m] points with -hole_depth_m <= z <= this are floor
+  float min_obstacle_height_m = 0.05f;   ///< [m] ground clearance: lower points are not obstacles
+  float hole_depth_m = 0.08f;            ///< [m] points deeper than this below the floor are holes
+
+  // Horizontal filter (Fig. 3b) and angle bins (Fig. 5).
+  float fov_deg = 360.0f;                ///< theta [deg] in (0, 360], centred on +x of the base
+  float resolution_deg = 0.4f;           ///< R [deg] width of one angle bin, > 0
+  float range_min_m = 0.05f;             ///< [m] horizontal distance, > 0: nearer points are dropped
+  float range_max_m = 30.0f;             ///< [m] horizontal distance: farther points are dropped
+
+  // Stairs and holes (Fig. 4).
+  bool detect_holes = true;              ///< false skips the virtual-wall stage entirely
+  std::uint32_t min_hole_points = 3;     ///< hole points a bin needs before it gets a wall (noise vote)
+  StairWallPolicy wall_policy = StairWallPolicy::kAtFloorCrossing;
+  float fixed_wall_distance_m = 0.5f;    ///< [m] wall distance for StairWallPolicy::kFixedDistance
+
+  // Output.
+  NoReturn no_return = NoReturn::kInfinity;
+  std::string intensity_field;           ///< PointCloud2View field copied into intensities ("" = none)
+
+  /// Builds the parameters for a sensor looking along +x of the base at
+  /// `height_m` above the floor, the paper's h_f.
+  static PffParams with_sensor_height(float height_m) {
+    PffParams p;
+    p.T_base_sensor = make_pose(0.0f, 0.0f, height_m);
+    return p;
+  }
+
+  [[nodiscard]] float sensor_height_m() const noexcept { return T_base_sensor.translation().z(); }
+
+  /// \throw travkit::Error naming the first field out of its range.
+  void validate() const {
+    using detail::throw_error;
+    const auto finite = [](float v) { return std::isfinite(v); };
+    if (!(robot_height_m > 0.0f) || !finite(robot_height_m))
+      throw_error("PffParams: robot_height_m = ", robot_height_m, " must be finite and > 0");
+    if (!T_base_sensor.matrix().allFinite())
+      throw_error("PffParams: T_base_sensor has a non-finite entry");
+    if (!T_base_sensor.linear().isUnitary(1e-3f))
+      throw_error("PffParams: T_base_sensor's rotation is not orthonormal");
+    if (!(floor_tolerance_m >= 0.0f) || !finite(floor_tolerance_m))
+      throw_error("PffParams: floor_tolerance_m = ", floor_tolerance_m, " must be finite and >= 0");
+    if (!(min_obstacle_height_m >= floor_tolerance_m && min_obstacle_height_m <= robot_height_m))
+      throw_error("PffParams: min_obstacle_height_m = ", min_obstacle_height_m, " must be in [floor_tolerance_m = ",
+                  floor_tolerance_m, ", robot_height_m = ", robot_height_m, "]");
+    if (!(hole_depth_m >= floor_tolerance_m) || !finite(hole_depth_m))
+      throw_error("PffParams: hole_depth_m = ", hole_depth_m, " must be finite and >= floor_tolerance_m = ",
+                  floor_tolerance_m);
+    if (!(fov_deg > 0.0f && fov_deg <= 360.0f))
+      throw_error("PffParams: fov_deg = ", fov_deg, " must be in (0, 360]");
+    if (!(resolution_deg > 0.0f && resolution_deg <= fov_deg))
+      throw_error("PffParams: resolution_deg = ", resolution_deg, " must be in (0, fov_deg = ", fov_deg, "]");
+    if (360.0f / resolution_deg > float(kMaxBins))
+      throw_error("PffParams: resolution_deg = ", resolution_deg, " gives more than ", kMaxBins,
+                  " bins; it must be >= ", 360.0f / float(kMaxBins));
+    if (!(range_min_m > 0.0f && range_min_m < range_max_m) || !finite(range_max_m))
+      throw_error("PffParams: range_min_m = ", range_min_m, " and range_max_m = ", range_max_m,
+                  " must satisfy 0 < range_min_m < range_max_m < inf");
+    if (detect_holes && min_hole_points == 0)
+      throw_error("PffParams: min_hole_points = 0 must be >= 1");
+    if (wall_policy == StairWallPolicy::kFixedDistance &&
+        !(fixed_wall_distance_m >= range_min_m && fixed_wall_distance_m <= range_max_m))
+      throw_error("PffParams: fixed_wall_distance_m = ", fixed_wall_distance_m, " must be in [range_min_m, range_max_m]");
+  }
+
+  /// Result of validate_against_sensor.
+  enum class SensorCheck { kOk, kFinerThanSensor };
+
+  /// The paper requires R not to be finer than the sensor's own angular
+  /// resolution (bins would then be empty between the sensor's rays). This is
+  /// a warning, not an error: the scan is still correct, only sparser.
+  [[nodiscard]] SensorCheck validate_against_sensor(float sensor_resolution_deg) const noexcept {
+    return resolution_deg < sensor_resolution_deg ? SensorCheck::kFinerThanSensor : SensorCheck::kOk;
+  }
+
+  /// Upper bound on 360 / resolution_deg, so a typo (1e-9 deg) cannot ask for
+  /// gigabytes of bins.
+  static constexpr std::uint32_t kMaxBins = 1u << 20;
+};
+
+}  // namespace travkit::pff

@@ -1,0 +1,69 @@
+#pragma once
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "travkit/core/angles.hpp"
+#include "travkit/core/laser_scan.hpp"
+#include "travkit/pff/angle_bins.hpp"
+#include "travkit/pff/bin_accumulator.hpp"
+#include "travkit/pff/params.hpp"
+
+namespace travkit::pff {
+
+/// The range a beam with nothing in its bin reports under a policy [m].
+[[nodiscard]] inline float no_return_range(NoReturn policy, float range_max_m) noexcept {
+  switch (policy) {
+    case NoReturn::kInfinity: return std::numeric_limits<float>::infinity();
+    case NoReturn::kRangeMaxPlusOne: return range_max_m + 1.0f;
+    case NoReturn::kNaN: return std::numeric_limits<float>::quiet_NaN();
+  }
+  return std::numeric_limits<float>::infinity();
+}
+
+/// Stage 3 (paper 000, Sec. III-C): writes the bins into a LaserScan with
+/// the fields of sensor_msgs/LaserScan. `scan.ranges` keeps its capacity
+/// from frame to frame. Returns the number of bins with a range.
+inline std::uint32_t write_laser_scan(const AngleBins& bins, const BinAccumulator& nearest, const PffParams& params,
+                                      double stamp, LaserScan& scan) {
+  scan.stamp = stamp;
+  scan.angle_min = static_cast<float>(bins.angle_min());
+  scan.angle_increment = static_cast<float>(bins.increment());
+  scan.angle_max = static_cast<float>(bins.beam_angle(bins.size() - 1));
+  scan.time_increment = 0.0f;
+  scan.range_min = params.range_min_m;
+  scan.range_max = params.range_max_m;
+  scan.ranges.resize(bins.size());
+  const float empty = no_return_range(params.no_return, params.range_max_m);
+  std::uint32_t filled = 0;
+  for (std::uint32_t b = 0; b < bins.size(); ++b) {
+    const float d2 = nearest.nearest_d2(b);
+    const bool hit = d2 < std::numeric_limits<float>::infinity();
+    scan.ranges[b] = hit ? std::sqrt(d2) : empty;
+    filled += hit ? 1u : 0u;
+  }
+  return filled;
+}
+
+/// The paper's ScanVector: ceil(360 / R) ranges indexed from 0 deg
+/// counter-clockwise (index = angle / R, so 270 deg is index 270 / R), 0
+/// where nothing was seen. Beam i of `scan` goes to the index nearest its
+/// angle; when theta/2 is a multiple of R (every configuration of the
+/// paper) that is a one-to-one re-indexing, otherwise two beams may share an
+/// index and the nearer range is kept.
+[[nodiscard]] inline std::vector<float> to_scan_vector(const LaserScan& scan, float resolution_deg) {
+  const double increment = deg_to_rad(double(resolution_deg));
+  const auto count = static_cast<std::size_t>(std::ceil(360.0 / double(resolution_deg) - 1e-4));
+  std::vector<float> vector(count, 0.0f);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const float r = scan.ranges[i];
+    if (!scan.is_hit(r)) continue;
+    const double angle = wrap_to_two_pi(double(scan.angle_min) + double(i) * double(scan.angle_increment));
+    std::size_t j = static_cast<std::size_t>(std::llround(angle / increment));
+    if (j >= count) j -= count;
+    if (vector[j] == 0.0f || r < vector[j]) vector[j] = r;
+  }
+  return vector;
+}
+
+}  // namespace travkit::pff

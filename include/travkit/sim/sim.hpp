@@ -1,0 +1,19 @@
+#pragma once
+// Umbrella header of travkit's simulator: rays, primitives and scenes, the
+// ready scenes of papers 000 and 003, range noise, and the simulated
+// VLP-16, depth camera, 2D LiDAR and stepper-motor LiDAR that cast into them.
+#include "travkit/sim/depth_camera_sim.hpp"
+#include "travkit/sim/furniture.hpp"
+#include "travkit/sim/lidar2d_sim.hpp"
+#include "travkit/sim/noise.hpp"
+#include "travkit/sim/paper000_scenes.hpp"
+#include "travkit/sim/primitives.hpp"
+#include "travkit/sim/ray.hpp"
+#include "travkit/sim/sales_floor_scene.hpp"
+#include "travkit/sim/scene.hpp"
+#include "travkit/sim/scene_info.hpp"
+#include "travkit/sim/scenes.hpp"
+#include "travkit/sim/slab.hpp"
+#include "travkit/sim/staircase.hpp"
+#include "travkit/sim/stepper_lidar_sim.hpp"
+#include "travkit/sim/vlp16_sim.hpp"

@@ -1,0 +1,10 @@
+#pragma once
+// travkit's umbrella header: every block that needs no optional dependency.
+// Adapters (travkit/adapters/pcl.hpp, octomap.hpp) are included on their own.
+#include "travkit/version.hpp"
+#include "travkit/core/core.hpp"
+#include "travkit/io/io.hpp"
+#include "travkit/pff/pff.hpp"
+#include "travkit/sensors/sensors.hpp"
+#include "travkit/sim/sim.hpp"
+#include "travkit/viz/viz.hpp"

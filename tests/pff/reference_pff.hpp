@@ -1,0 +1,89 @@
+#pragma once
+// A brute-force PFF written from the documented rules, point by point and in
+// the plainest way, for the filter's tests to compare against. It shares
+// only the sensor-to-base transform and the exact (double atan2) binning.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "travkit/pff/angle_bins.hpp"
+#include "travkit/pff/params.hpp"
+#include "travkit/pff/point_transform.hpp"
+
+namespace reference {
+
+struct Result {
+  std::vector<float> ranges;  // +inf where nothing
+  std::uint64_t invalid = 0, range = 0, height = 0, fov = 0, floor = 0, obstacle = 0, hole = 0;
+  std::uint32_t wall_bins = 0;
+};
+
+inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff::PffParams& p,
+                  const travkit::pff::PointTransform& t) {
+  const travkit::pff::AngleBins bins(p.fov_deg, p.resolution_deg);
+  const float inf = std::numeric_limits<float>::infinity();
+  Result r;
+  std::vector<float> nearest(bins.size(), inf), hole_nearest(bins.size(), inf), crossing(bins.size(), inf);
+  std::vector<std::uint32_t> votes(bins.size(), 0);
+  std::vector<std::vector<float>> floors(bins.size());
+  const Eigen::Vector3f s = t.translation();
+  for (const Eigen::Vector3f& q : cloud) {
+    if (!q.allFinite()) { ++r.invalid; continue; }
+    const Eigen::Vector3f b = t.apply(q.x(), q.y(), q.z());
+    const float d2 = b.x() * b.x() + b.y() * b.y();
+    if (!(d2 >= p.range_min_m * p.range_min_m && d2 <= p.range_max_m * p.range_max_m)) { ++r.range; continue; }
+    const float z = b.z();
+    const bool obstacle = z >= p.min_obstacle_height_m && z <= p.robot_height_m;
+    const bool floor = z >= -p.hole_depth_m && z <= p.floor_tolerance_m;
+    const bool hole = z < -p.hole_depth_m;
+    if (!obstacle && !floor && !hole) { ++r.height; continue; }
+    if (floor && !p.detect_holes) { ++r.floor; continue; }
+    const std::uint32_t bin = bins.exact_bin_of(b.x(), b.y());
+    if (bin == travkit::pff::AngleBins::kOutside) { ++r.fov; continue; }
+    if (obstacle) {
+      ++r.obstacle;
+      if (d2 < nearest[bin]) nearest[bin] = d2;
+    } else if (floor) {
+      ++r.floor;
+      floors[bin].push_back(d2);
+    } else {
+      ++r.hole;
+      if (!p.detect_holes) continue;
+      ++votes[bin];
+      hole_nearest[bin] = std::min(hole_nearest[bin], d2);
+      float c2 = d2;
+      if (s.z() > 0.0f) {
+        const float k = s.z() / (s.z() - z);
+        const float cx = s.x() + k * (b.x() - s.x()), cy = s.y() + k * (b.y() - s.y());
+        c2 = cx * cx + cy * cy;
+      }
+      crossing[bin] = std::min(crossing[bin], c2);
+    }
+  }
+  if (p.detect_holes) {
+    for (std::uint32_t bin = 0; bin < bins.size(); ++bin) {
+      if (votes[bin] < p.min_hole_points) continue;
+      float border = -1.0f;
+      for (float f : floors[bin]) {
+        if (f < hole_nearest[bin]) border = std::max(border, f);
+      }
+      float wall = border;
+      if (wall < 0.0f) {
+        wall = p.wall_policy == travkit::pff::StairWallPolicy::kFixedDistance
+                   ? p.fixed_wall_distance_m * p.fixed_wall_distance_m
+                   : crossing[bin];
+      }
+      wall = std::max(wall, p.range_min_m * p.range_min_m);
+      if (wall < nearest[bin]) {
+        nearest[bin] = wall;
+        ++r.wall_bins;
+      }
+    }
+  }
+  r.ranges.resize(bins.size());
+  for (std::uint32_t bin = 0; bin < bins.size(); ++bin) r.ranges[bin] = nearest[bin] < inf ? std::sqrt(nearest[bin]) : inf;
+  return r;
+}
+
+}  // namespace reference
