@@ -52,11 +52,12 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
       if (!p.detect_holes) continue;
       ++votes[bin];
       hole_nearest[bin] = std::min(hole_nearest[bin], d2);
+      // The sensor stands above the scan origin: the ray's floor crossing
+      // is the point scaled by h / (h - z).
       float c2 = d2;
       if (s.z() > 0.0f) {
         const float k = s.z() / (s.z() - z);
-        const float cx = s.x() + k * (b.x() - s.x()), cy = s.y() + k * (b.y() - s.y());
-        c2 = cx * cx + cy * cy;
+        c2 = k * k * d2;
       }
       crossing[bin] = std::min(crossing[bin], c2);
     }

@@ -10,6 +10,17 @@
 
 namespace travkit::pff {
 
+/// Squared horizontal distance from the sensor's footprint to where the ray
+/// from the sensor (at height sensor_z above the scan origin) to a hole
+/// point at height z and squared horizontal distance planar_d2 crosses the
+/// floor plane z = 0: the farthest the floor edge can be, since the ray met
+/// no floor before going under it.
+[[nodiscard]] inline float floor_crossing_d2(float sensor_z, float z, float planar_d2) noexcept {
+  if (!(sensor_z > 0.0f)) return planar_d2;
+  const float t = sensor_z / (sensor_z - z);
+  return t * t * planar_d2;
+}
+
 /// Stage 2 of PFF: the nearest obstacle per angle bin (Fig. 5) and the
 /// virtual walls of bins that look into a hole (Fig. 4). Distances are
 /// horizontal and kept squared until the end, so the per-point work is a

@@ -32,8 +32,11 @@ namespace travkit::pff {
 ///     travkit::pff::Filter pff(params);
 ///     const travkit::LaserScan& scan = pff.process(cloud, stamp);
 ///
-/// The filter owns its buffers: once a frame of a given size has been seen,
-/// process() allocates nothing for frames up to that size.
+/// The scan is expressed in the scan frame (see PointTransform): the base's
+/// axes, with its origin on the floor under the sensor, so `T_base_scan()`
+/// is the transform to publish with it. The filter owns its buffers: once a
+/// frame of a given size has been seen, process() allocates nothing for
+/// frames up to that size.
 class Filter {
  public:
   /// \throw travkit::Error when params.validate() does.
@@ -69,7 +72,9 @@ class Filter {
   /// Per beam, the index of the input point that gave its range, or
   /// BinAccumulator::kNoPoint / kVirtualWall.
   [[nodiscard]] const std::vector<std::uint32_t>& winners() const noexcept { return accumulator_.winners(); }
-  /// The transform used by the last frame (sensor -> base, levelled if asked).
+  /// The scan frame in the base frame: the sensor's footprint on the floor.
+  [[nodiscard]] Pose3f T_base_scan() const noexcept { return PointTransform::scan_origin_in_base(params_.T_base_sensor); }
+  /// The transform used by the last frame (sensor -> scan frame, levelled if asked).
   [[nodiscard]] const PointTransform& transform() const noexcept { return transform_; }
 
   /// Stage 1 alone, for pictures and tests: where a sensor-frame point ends
@@ -174,23 +179,12 @@ class Filter {
       } else if (code == PointCode::kFloor) {
         accumulator_.add_floor(bin, k.d2[i]);
       } else {
-        const Eigen::Vector3f p = transform_.apply(k.x[i], k.y[i], k.z[i]);
-        const Eigen::Vector3f sensor = transform_.translation();
-        accumulator_.add_hole(bin, k.d2[i], floor_crossing_d2(sensor.head<2>(), sensor.z(), p));
+        const float z = transform_.apply(k.x[i], k.y[i], k.z[i]).z();
+        accumulator_.add_hole(bin, k.d2[i], floor_crossing_d2(transform_.translation().z(), z, k.d2[i]));
       }
     }
     for (const auto& h : histogram)
       for (int c = 0; c < kPointCodes; ++c) counts_[std::size_t(c)] += h[c];
-  }
-
-  /// Squared horizontal distance from the base origin to where the ray from
-  /// the sensor to hole point p crosses the floor plane z = 0: the farthest
-  /// the floor edge can be, since the ray met no floor before going under it.
-  static float floor_crossing_d2(const Eigen::Vector2f& sensor_xy, float sensor_z, const Eigen::Vector3f& p) noexcept {
-    if (!(sensor_z > 0.0f)) return p.x() * p.x() + p.y() * p.y();
-    const float t = sensor_z / (sensor_z - p.z());
-    const Eigen::Vector2f c = sensor_xy + t * (p.head<2>() - sensor_xy);
-    return c.squaredNorm();
   }
 
   template <class Cloud>

@@ -1,0 +1,235 @@
+#pragma once
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <type_traits>
+#include <vector>
+
+#include "travkit/core/error.hpp"
+#include "travkit/core/laser_scan.hpp"
+#include "travkit/pff/angle_bins.hpp"
+#include "travkit/pff/bin_accumulator.hpp"
+#include "travkit/pff/chunk_kernel.hpp"
+#include "travkit/pff/frame_stats.hpp"
+#include "travkit/pff/params.hpp"
+#include "travkit/pff/point_transform.hpp"
+#include "travkit/pff/scan_conversion.hpp"
+#include "travkit/sensors/depth_camera.hpp"
+
+namespace travkit::pff {
+
+/// PFF straight from a depth image, without building a cloud. Every pixel's
+/// ray is fixed, and in the scan frame (origin under the sensor) a point's
+/// horizontal angle does not depend on its depth, so the constructor
+/// computes once per pixel the ray's vertical component, its horizontal
+/// length and its angle bin (with the exact angle). A frame then costs, per
+/// pixel, a depth load, two multiplies for height and distance and the band
+/// tests: no trigonometry at all.
+///
+/// `params.T_base_sensor` is the pose of the camera's optical frame (z
+/// forward, x right, y down), e.g. T_base_camera * sensors::T_body_optical().
+/// Depth pixels that are 0, NaN, or outside the intrinsics' [range_min_m,
+/// range_max_m] are invalid (counted in dropped_invalid). Levelling with an
+/// IMU gravity vector rebuilds the tables whenever the rotation changes,
+/// which costs about one frame of the cloud path.
+class DepthImageFilter {
+ public:
+  /// \throw travkit::Error when params or intrinsics fail validate().
+  DepthImageFilter(const PffParams& params, const sensors::PinholeIntrinsics& intrinsics)
+      : params_((params.validate(), params)), rays_(intrinsics), bins_(params.fov_deg, params.resolution_deg) {
+    build_tables(PointTransform::from(params_.T_base_sensor));
+  }
+
+  /// Filters a depth image of intrinsics' size; `depth` in units of the
+  /// intrinsics' depth_scale (millimetres for 0.001).
+  /// \throw travkit::Error when width or height differ from the intrinsics.
+  const LaserScan& process(const std::uint16_t* depth, std::size_t width, std::size_t height, double stamp = 0.0) {
+    use_transform(PointTransform::from(params_.T_base_sensor));
+    return run(depth, width, height, stamp, rays_.intrinsics().depth_scale);
+  }
+  /// The same for depth in metres.
+  const LaserScan& process(const float* depth_m, std::size_t width, std::size_t height, double stamp = 0.0) {
+    use_transform(PointTransform::from(params_.T_base_sensor));
+    return run(depth_m, width, height, stamp, 1.0f);
+  }
+  /// Levelled by an accelerometer's gravity reading in the optical frame.
+  template <class Depth>
+  const LaserScan& process(const Depth* depth, std::size_t width, std::size_t height, double stamp,
+                           const Eigen::Vector3f& gravity_in_sensor) {
+    use_transform(PointTransform::levelled(params_.T_base_sensor, gravity_in_sensor));
+    const float scale = std::is_floating_point_v<Depth> ? 1.0f : rays_.intrinsics().depth_scale;
+    return run(depth, width, height, stamp, scale);
+  }
+
+  [[nodiscard]] const LaserScan& scan() const noexcept { return scan_; }
+  [[nodiscard]] const FrameStats& stats() const noexcept { return stats_; }
+  /// Per beam, the row-major pixel index that gave its range, or
+  /// BinAccumulator::kNoPoint / kVirtualWall.
+  [[nodiscard]] const std::vector<std::uint32_t>& winners() const noexcept { return accumulator_.winners(); }
+  [[nodiscard]] Pose3f T_base_scan() const noexcept { return PointTransform::scan_origin_in_base(params_.T_base_sensor); }
+  [[nodiscard]] const PffParams& params() const noexcept { return params_; }
+
+ private:
+  static constexpr std::size_t kBlock = ChunkKernel::kSize;
+
+  void use_transform(const PointTransform& t) {
+    if (t.rotation() != transform_.rotation() || t.translation() != transform_.translation()) build_tables(t);
+  }
+
+  void build_tables(const PointTransform& t) {
+    transform_ = t;
+    const std::size_t n = rays_.size();
+    vertical_.resize(n);
+    horizontal_.resize(n);
+    bin_.resize(n);
+    const Eigen::Matrix3f& r = t.rotation();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3f v = r * Eigen::Vector3f(rays_.ray_x()[i], rays_.ray_y()[i], 1.0f);
+      vertical_[i] = v.z();
+      horizontal_[i] = std::hypot(v.x(), v.y());
+      bin_[i] = bins_.exact_bin_of(v.x(), v.y());
+    }
+  }
+
+  template <class Depth>
+  const LaserScan& run(const Depth* depth, std::size_t width, std::size_t height, double stamp, float scale) {
+    if (width != rays_.width() || height != rays_.height()) {
+      detail::throw_error("DepthImageFilter: image is ", width, " x ", height, " but the intrinsics are ",
+                          rays_.width(), " x ", rays_.height());
+    }
+    const std::size_t n = width * height;
+    if (n > 0 && depth == nullptr) detail::throw_error("DepthImageFilter: depth is null");
+    stats_ = FrameStats{};
+    stats_.input_points = n;
+    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0);
+    counts_.fill(0);
+    for (std::size_t first = 0; first < n; first += kBlock) {
+      accumulate_block(depth, first, std::min(kBlock, n - first), scale);
+    }
+    stats_.dropped_invalid = counts_[int(PointCode::kInvalid)];
+    stats_.dropped_range = counts_[int(PointCode::kRange)];
+    stats_.dropped_height = counts_[int(PointCode::kHeight)];
+    stats_.dropped_fov = counts_[int(PointCode::kFov)];
+    stats_.floor_points = counts_[int(PointCode::kFloor)] + counts_[int(PointCode::kFloorOnly)];
+    stats_.obstacle_points = counts_[int(PointCode::kObstacle)];
+    stats_.hole_points = counts_[int(PointCode::kHole)];
+    if (params_.detect_holes) {
+      const auto [hole_bins, wall_bins] = accumulator_.place_walls(params_);
+      stats_.hole_bins = hole_bins;
+      stats_.wall_bins = wall_bins;
+    }
+    stats_.filled_bins = write_laser_scan(bins_, accumulator_, params_, stamp, scan_);
+    return scan_;
+  }
+
+  /// Stage 1 over one block of pixels (depths already in metres). Written
+  /// like ChunkKernel: a constant trip count, restrict-qualified inputs and
+  /// no branches, so the loop vectorises.
+  struct Block {
+    alignas(64) float depth[kBlock];
+    alignas(64) float vertical[kBlock];    ///< padding for a last, partial block
+    alignas(64) float horizontal[kBlock];
+    alignas(64) std::int32_t code[kBlock];
+    alignas(64) float d2[kBlock];
+    alignas(64) float z[kBlock];
+
+    struct Setup {
+      float tz, depth_min, depth_max, range_min2, range_max2, min_obstacle, robot_height, floor_low, floor_high;
+      std::int32_t floor_code;
+    };
+
+    void run(const Setup& s, const float* __restrict vertical_in, const float* __restrict horizontal_in) noexcept {
+      const float tz = s.tz, depth_min = s.depth_min, depth_max = s.depth_max;
+      const float range_min2 = s.range_min2, range_max2 = s.range_max2;
+      const float min_obstacle = s.min_obstacle, robot_height = s.robot_height;
+      const float floor_low = s.floor_low, floor_high = s.floor_high;
+      const std::int32_t floor_code = s.floor_code;
+      const auto mask = [](bool v) { return -static_cast<std::int32_t>(v); };
+      const auto choose = [](std::int32_t m, std::int32_t a, std::int32_t b) { return (m & a) | (~m & b); };
+      for (std::size_t i = 0; i < kBlock; ++i) {
+        const float d = depth[i];
+        const float planar = d * horizontal_in[i];
+        const float dist2 = planar * planar;
+        const float height = d * vertical_in[i] + tz;
+        const std::int32_t valid = mask(std::isgreaterequal(d, depth_min) & std::islessequal(d, depth_max));
+        const std::int32_t in_range =
+            mask(std::isgreaterequal(dist2, range_min2) & std::islessequal(dist2, range_max2));
+        const std::int32_t obstacle =
+            mask(std::isgreaterequal(height, min_obstacle) & std::islessequal(height, robot_height));
+        const std::int32_t floor = mask(std::isgreaterequal(height, floor_low) & std::islessequal(height, floor_high));
+        const std::int32_t hole = mask(std::isless(height, floor_low));
+        std::int32_t c = choose(floor, floor_code, 2);
+        c = choose(hole, 7, c);
+        c = choose(obstacle, 5, c);
+        c = choose(in_range, c, 1);
+        code[i] = choose(valid, c, 0);
+        d2[i] = dist2;
+        z[i] = height;
+      }
+    }
+  };
+
+  /// Stage 1 for a block of pixels, then stage 2 for the kept ones.
+  template <class Depth>
+  void accumulate_block(const Depth* depth, std::size_t first, std::size_t count, float scale) {
+    Block& b = *block_;
+    const Block::Setup setup{transform_.translation().z(),
+                             rays_.intrinsics().range_min_m,
+                             rays_.intrinsics().range_max_m,
+                             params_.range_min_m * params_.range_min_m,
+                             params_.range_max_m * params_.range_max_m,
+                             params_.min_obstacle_height_m,
+                             params_.robot_height_m,
+                             -params_.hole_depth_m,
+                             params_.floor_tolerance_m,
+                             params_.detect_holes ? 6 : 4};
+    for (std::size_t i = 0; i < count; ++i) b.depth[i] = static_cast<float>(depth[first + i]) * scale;
+    const float* vertical = vertical_.data() + first;
+    const float* horizontal = horizontal_.data() + first;
+    if (count < kBlock) {
+      // The last block: pad so the kernel may read a whole block.
+      std::fill(b.depth + count, b.depth + kBlock, 0.0f);
+      std::copy(vertical, vertical + count, b.vertical);
+      std::copy(horizontal, horizontal + count, b.horizontal);
+      vertical = b.vertical;
+      horizontal = b.horizontal;
+    }
+    b.run(setup, vertical, horizontal);
+
+    std::uint32_t histogram[4][kPointCodes] = {};
+    for (std::size_t i = 0; i < count; ++i) {
+      auto code = static_cast<PointCode>(b.code[i]);
+      const std::uint32_t bin = bin_[first + i];
+      if (code >= PointCode::kObstacle && bin == AngleBins::kOutside) code = PointCode::kFov;
+      ++histogram[i & 3][std::size_t(code)];
+      if (code < PointCode::kObstacle) continue;
+      if (code == PointCode::kObstacle) {
+        accumulator_.add_obstacle(bin, b.d2[i], static_cast<std::uint32_t>(first + i));
+      } else if (code == PointCode::kFloor) {
+        accumulator_.add_floor(bin, b.d2[i]);
+      } else {
+        accumulator_.add_hole(bin, b.d2[i], floor_crossing_d2(setup.tz, b.z[i], b.d2[i]));
+      }
+    }
+    for (const auto& h : histogram)
+      for (int c = 0; c < kPointCodes; ++c) counts_[std::size_t(c)] += h[c];
+  }
+
+  PffParams params_;
+  sensors::DepthRays rays_;
+  AngleBins bins_;
+  PointTransform transform_;
+  std::vector<float> vertical_;     ///< z of each pixel's ray in the scan frame, per metre of depth
+  std::vector<float> horizontal_;   ///< horizontal length of each pixel's ray, per metre of depth
+  std::vector<std::uint32_t> bin_;  ///< angle bin of each pixel, or AngleBins::kOutside
+  BinAccumulator accumulator_;
+  std::unique_ptr<Block> block_ = std::make_unique<Block>();
+  std::array<std::uint64_t, kPointCodes> counts_{};
+  FrameStats stats_;
+  LaserScan scan_;
+};
+
+}  // namespace travkit::pff
