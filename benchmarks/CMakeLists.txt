@@ -8,3 +8,4 @@ function(travkit_add_benchmark name source)
 endfunction()
 
 travkit_add_benchmark(bench_point_access bench_point_access.cpp)
+travkit_add_benchmark(bench_pff bench_pff.cpp)

@@ -12,6 +12,8 @@ function(travkit_add_example name source)
 endfunction()
 
 travkit_add_example(render_scenes render_scenes.cpp)
+travkit_add_example(pff_scan pff_scan.cpp)
+travkit_add_example(simulate_cloud simulate_cloud.cpp)
 
 # `cmake --build . --target examples` builds every example (used by scripts/demo).
 get_property(_travkit_examples GLOBAL PROPERTY TRAVKIT_EXAMPLES)

@@ -24,7 +24,7 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
   const travkit::pff::AngleBins bins(p.fov_deg, p.resolution_deg);
   const float inf = std::numeric_limits<float>::infinity();
   Result r;
-  std::vector<float> nearest(bins.size(), inf), hole_nearest(bins.size(), inf), crossing(bins.size(), inf);
+  std::vector<float> nearest(bins.size(), inf), crossing(bins.size(), inf);
   std::vector<std::uint32_t> votes(bins.size(), 0);
   std::vector<std::vector<float>> floors(bins.size());
   const Eigen::Vector3f s = t.translation();
@@ -51,7 +51,6 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
       ++r.hole;
       if (!p.detect_holes) continue;
       ++votes[bin];
-      hole_nearest[bin] = std::min(hole_nearest[bin], d2);
       // The sensor stands above the scan origin: the ray's floor crossing
       // is the point scaled by h / (h - z).
       float c2 = d2;
@@ -67,7 +66,7 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
       if (votes[bin] < p.min_hole_points) continue;
       float border = -1.0f;
       for (float f : floors[bin]) {
-        if (f < hole_nearest[bin]) border = std::max(border, f);
+        if (f < crossing[bin]) border = std::max(border, f);
       }
       float wall = border;
       if (wall < 0.0f) {

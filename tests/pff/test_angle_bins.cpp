@@ -43,6 +43,14 @@ TEST_CASE("AngleBins edges: +-theta/2 inside, beyond outside, +-pi in bin 0", "[
   auto [x3, y3] = direction(kPi<double> - 1e-5);
   CHECK(full.bin_of(x3, y3) == 0);  // within half a bin of +pi: the bin of -pi
 
+  // R not dividing 360: the last bin ends at +180 deg, and +pi itself is bin 0.
+  const AngleBins uneven(360.0f, 0.7f);
+  CHECK(uneven.bin_of(-1.0f, 0.0f) == 0);
+  CHECK(uneven.bin_of(-1.0f, -0.0f) == 0);
+  CHECK(uneven.exact_bin_of(-1.0f, 0.0f) == 0);
+  auto [x5, y5] = direction(kPi<double> - 1e-3);
+  CHECK(uneven.bin_of(x5, y5) == uneven.size() - 1);
+
   const AngleBins odd(100.0f, 0.3f);
   auto [x4, y4] = direction(travkit::deg_to_rad(49.98));  // past the last beam (49.9 deg), inside theta/2
   CHECK(odd.bin_of(x4, y4) == odd.size() - 1);

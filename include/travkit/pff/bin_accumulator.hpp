@@ -31,17 +31,16 @@ class BinAccumulator {
   static constexpr std::uint32_t kVirtualWall = 0xFFFFFFFEu;  ///< winner of a bin closed by a wall
 
   /// Starts a frame; allocates only when the bin count grows or when
-  /// `floor_capacity` exceeds every earlier frame's.
+  /// `floor_capacity` (the frame's point count) exceeds every earlier frame's.
   void reset(std::uint32_t bins, std::size_t floor_capacity) {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     nearest_d2_.assign(bins, kInf);
     winner_.assign(bins, kNoPoint);
     hole_votes_.assign(bins, 0);
-    hole_nearest_d2_.assign(bins, kInf);
     hole_crossing_d2_.assign(bins, kInf);
     border_d2_.assign(bins, -1.0f);
-    floor_.clear();
-    if (floor_.capacity() < floor_capacity) floor_.reserve(floor_capacity);
+    floor_count_ = 0;
+    if (floor_.size() < floor_capacity) floor_.resize(floor_capacity);
   }
 
   void add_obstacle(std::uint32_t bin, float d2, std::uint32_t index) noexcept {
@@ -52,33 +51,48 @@ class BinAccumulator {
   }
 
   /// `crossing_d2`: squared distance at which the ray to this point crosses the floor plane.
-  void add_hole(std::uint32_t bin, float d2, float crossing_d2) noexcept {
+  void add_hole(std::uint32_t bin, float crossing_d2) noexcept {
     ++hole_votes_[bin];
-    hole_nearest_d2_[bin] = std::min(hole_nearest_d2_[bin], d2);
     hole_crossing_d2_[bin] = std::min(hole_crossing_d2_[bin], crossing_d2);
   }
 
   /// Floor points are kept until the frame ends: the floor border of a bin
-  /// is the farthest floor point nearer than that bin's nearest hole point,
-  /// which is only known once every point has been seen. Capacity comes from
+  /// is the farthest floor point nearer than where the rays to that bin's
+  /// hole points cross the floor plane, which is only known once every
+  /// point has been seen. Capacity comes from
   /// reset(), so this never allocates within a frame.
   void add_floor(std::uint32_t bin, float d2) noexcept {
-    assert(floor_.size() < floor_.capacity() && "reset() must reserve room for every point");
-    if (floor_.size() < floor_.capacity()) floor_.push_back({bin, d2});
+    assert(floor_count_ < floor_.size() && "reset() must reserve room for every point");
+    if (floor_count_ == floor_.size()) return;
+    // Field by field into the buffer: building the pair first and copying it
+    // makes the CPU reload two 4-byte stores as one 8-byte word, a
+    // store-forwarding stall that once cost a fifth of the whole frame.
+    FloorPoint& f = floor_[floor_count_++];
+    f.bin = bin;
+    f.d2 = d2;
   }
 
   /// Closes every bin with at least min_hole_points hole points with a
   /// virtual wall, at the floor border when floor was seen before the hole,
   /// else as params.wall_policy says; the wall wins the bin when it is
   /// nearer than the bin's nearest obstacle. Returns {hole bins, wall bins}.
+  ///
+  /// "Before the hole" means nearer than the smallest floor crossing of the
+  /// rays to the bin's hole points: a ray that reaches a point below the
+  /// floor met no floor on its way, so there is none where it passes z = 0,
+  /// and the edge is nearer than that. This keeps floor-level points beyond
+  /// the hole (the far side of a stairwell, the top of its far wall) from
+  /// being taken for the border, which comparing with the hole point itself
+  /// would allow.
   std::pair<std::uint32_t, std::uint32_t> place_walls(const PffParams& params) {
     const auto bins = static_cast<std::uint32_t>(nearest_d2_.size());
     std::uint32_t hole_bins = 0;
     for (std::uint32_t b = 0; b < bins; ++b) hole_bins += hole_votes_[b] >= params.min_hole_points ? 1u : 0u;
     if (hole_bins == 0) return {0, 0};
 
-    for (const FloorPoint& f : floor_) {
-      if (hole_votes_[f.bin] >= params.min_hole_points && f.d2 < hole_nearest_d2_[f.bin] &&
+    for (std::size_t k = 0; k < floor_count_; ++k) {
+      const FloorPoint& f = floor_[k];
+      if (hole_votes_[f.bin] >= params.min_hole_points && f.d2 < hole_crossing_d2_[f.bin] &&
           f.d2 > border_d2_[f.bin]) {
         border_d2_[f.bin] = f.d2;
       }
@@ -118,10 +132,10 @@ class BinAccumulator {
   std::vector<float> nearest_d2_;
   std::vector<std::uint32_t> winner_;
   std::vector<std::uint32_t> hole_votes_;
-  std::vector<float> hole_nearest_d2_;
   std::vector<float> hole_crossing_d2_;
   std::vector<float> border_d2_;
-  std::vector<FloorPoint> floor_;
+  std::vector<FloorPoint> floor_;  ///< sized to the largest frame seen; the first floor_count_ are this frame's
+  std::size_t floor_count_ = 0;
 };
 
 }  // namespace travkit::pff

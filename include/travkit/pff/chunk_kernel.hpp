@@ -2,16 +2,16 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 
-#include "travkit/pff/fast_atan2.hpp"
+#include "travkit/core/multiversion.hpp"
 #include "travkit/pff/params.hpp"
 #include "travkit/pff/point_transform.hpp"
 
 namespace travkit::pff {
 
-/// What stage 1 decided for one point. The order of the first four is the
-/// order of the tests, so each dropped point is counted once.
+/// What stage 1 decided for one point; each dropped point is counted once,
+/// by the first test it fails: invalid, range, height, then (in the caller,
+/// which computes the angle) field of view.
 enum class PointCode : std::uint8_t {
   kInvalid = 0,   ///< non-finite coordinate (set by the caller: the kernel reports it as kRange)
   kRange = 1,     ///< horizontal distance outside [range_min, range_max], or not a number
@@ -25,11 +25,12 @@ enum class PointCode : std::uint8_t {
 inline constexpr int kPointCodes = 8;
 
 /// Stage 1 of PFF over a block of points in structure-of-arrays form: the
-/// fused sensor-to-base transform, the vertical bands, the range test and
-/// the angle, all without branches so the compiler vectorises the loop
-/// (SSE2 on any x86-64, NEON on ARM: no CPU-specific flags needed). The
-/// caller bins the kept points afterwards; only points near a bin or
-/// field-of-view edge need the exact angle there.
+/// fused sensor-to-scan transform, the vertical bands and the range test,
+/// without branches so the compiler vectorises the loop (SSE2 on any x86-64,
+/// AVX2 where TRAVKIT_MULTIVERSION finds it, NEON on ARM: no CPU-specific
+/// flags needed). The angle is left to the caller: in indoor frames most
+/// points fall above h_r or on the floor, and only the kept ones need one,
+/// so computing it for every lane cost more than it saved.
 struct ChunkKernel {
   static constexpr std::size_t kSize = 256;
 
@@ -41,8 +42,7 @@ struct ChunkKernel {
   alignas(64) float bx[kSize];     ///< base-frame x [m]
   alignas(64) float by[kSize];     ///< base-frame y [m]
   alignas(64) float d2[kSize];     ///< squared horizontal distance in the base frame [m^2]
-  alignas(64) float u[kSize];      ///< (angle - angle_min) / R + 1/2: the bin is floor(u)
-  alignas(64) std::int32_t code[kSize];  ///< a PointCode; kept points may still fail the exact FoV test
+  alignas(64) std::int32_t code[kSize];  ///< a PointCode up to kObstacle..kHole; the caller bins kept points
 
   /// Frame constants, set once per frame.
   struct Setup {
@@ -50,28 +50,21 @@ struct ChunkKernel {
     float range_min2, range_max2;
     float robot_height, min_obstacle, floor_tolerance, hole_depth;
     bool holes;
-    bool full_circle;
-    float angle_min, inv_increment, half_fov;
   };
 
   /// Always runs the whole block: a constant trip count lets compilers
   /// vectorise even at -O2. Entries past the caller's count are ignored.
-  void run(const Setup& s) noexcept {
+  TRAVKIT_MULTIVERSION void run(const Setup& s) noexcept {
     const Eigen::Matrix3f& r = s.transform.rotation();
     const float r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2), r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2),
                 r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
     const float tx = s.transform.translation().x(), ty = s.transform.translation().y(),
                 tz = s.transform.translation().z();
-    // Points outside the field of view by less than the angle's error are
-    // left kept: the caller's exact test decides them.
-    const float fov_limit =
-        s.full_circle ? std::numeric_limits<float>::infinity() : s.half_fov + 2.0f * kFastAtan2MaxError;
     // Every frame constant in a local, so the loop body reads no memory but
     // its own arrays.
     const float range_min2 = s.range_min2, range_max2 = s.range_max2;
     const float min_obstacle = s.min_obstacle, robot_height = s.robot_height;
     const float floor_low = -s.hole_depth, floor_high = s.floor_tolerance;
-    const float angle_min = s.angle_min, inv_increment = s.inv_increment;
     const std::int32_t floor_code = s.holes ? 6 : 4;
     // The tests use the quiet comparisons (std::isless...), which cannot
     // trap on NaN, and the code is built with masks (0 or all ones) and
@@ -84,24 +77,19 @@ struct ChunkKernel {
       const float py = r10 * x[i] + r11 * y[i] + r12 * z[i] + ty;
       const float pz = r20 * x[i] + r21 * y[i] + r22 * z[i] + tz;
       const float dist2 = px * px + py * py;
-      const float angle = fast_atan2(py, px);
       const std::int32_t obstacle = mask(std::isgreaterequal(pz, min_obstacle) & std::islessequal(pz, robot_height));
       const std::int32_t floor = mask(std::isgreaterequal(pz, floor_low) & std::islessequal(pz, floor_high));
       const std::int32_t hole = mask(std::isless(pz, floor_low));
       // A NaN or infinite coordinate fails the range test too; the caller
       // tells those apart from far points (rare, so not worth a lane here).
       const std::int32_t in_range = mask(std::isgreaterequal(dist2, range_min2) & std::islessequal(dist2, range_max2));
-      const std::int32_t in_fov = mask(std::islessequal(std::fabs(angle), fov_limit));
       std::int32_t c = choose(floor, floor_code, 2);  // 2: the clearance band or above h_r
       c = choose(hole, 7, c);
       c = choose(obstacle, 5, c);  // before floor: at z == floor_tolerance == min_obstacle it is an obstacle
-      const std::int32_t needs_fov = obstacle | hole | (floor & mask(floor_code == 6));
-      c = choose(needs_fov & ~in_fov, 3, c);
       code[i] = choose(in_range, c, 1);
       bx[i] = px;
       by[i] = py;
       d2[i] = dist2;
-      u[i] = (angle - angle_min) * inv_increment + 0.5f;
     }
   }
 };

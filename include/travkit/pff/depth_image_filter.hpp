@@ -10,6 +10,7 @@
 
 #include "travkit/core/error.hpp"
 #include "travkit/core/laser_scan.hpp"
+#include "travkit/core/multiversion.hpp"
 #include "travkit/pff/angle_bins.hpp"
 #include "travkit/pff/bin_accumulator.hpp"
 #include "travkit/pff/chunk_kernel.hpp"
@@ -141,7 +142,8 @@ class DepthImageFilter {
       std::int32_t floor_code;
     };
 
-    void run(const Setup& s, const float* __restrict vertical_in, const float* __restrict horizontal_in) noexcept {
+    TRAVKIT_MULTIVERSION void run(const Setup& s, const float* __restrict vertical_in,
+                                  const float* __restrict horizontal_in) noexcept {
       const float tz = s.tz, depth_min = s.depth_min, depth_max = s.depth_max;
       const float range_min2 = s.range_min2, range_max2 = s.range_max2;
       const float min_obstacle = s.min_obstacle, robot_height = s.robot_height;
@@ -211,7 +213,7 @@ class DepthImageFilter {
       } else if (code == PointCode::kFloor) {
         accumulator_.add_floor(bin, b.d2[i]);
       } else {
-        accumulator_.add_hole(bin, b.d2[i], floor_crossing_d2(setup.tz, b.z[i], b.d2[i]));
+        accumulator_.add_hole(bin, floor_crossing_d2(setup.tz, b.z[i], b.d2[i]));
       }
     }
     for (const auto& h : histogram)

@@ -112,11 +112,7 @@ class Filter {
                                 params_.min_obstacle_height_m,
                                 params_.floor_tolerance_m,
                                 params_.hole_depth_m,
-                                params_.detect_holes,
-                                bins_.full_circle(),
-                                bins_.angle_min_f(),
-                                bins_.inv_increment_f(),
-                                bins_.half_fov_f()};
+                                params_.detect_holes};
 
     // Points are gathered into blocks of structure-of-arrays; each full
     // block runs through the vectorised stage 1, then its kept points are
@@ -159,20 +155,24 @@ class Filter {
     k.run(setup_);
     // Four interleaved histograms: consecutive points usually share a code,
     // and one counter would make every increment wait for the previous one.
+    const AngleBins::FastPath fast = bins_.fast_path();
     std::uint32_t histogram[4][kPointCodes] = {};
     for (std::size_t i = 0; i < count; ++i) {
-      const auto code = static_cast<PointCode>(k.code[i]);
-      if (code < PointCode::kObstacle) {
-        const bool invalid = code == PointCode::kRange &&
+      const std::int32_t raw = k.code[i];
+      if (raw < std::int32_t(PointCode::kObstacle)) {
+        const bool invalid = raw == std::int32_t(PointCode::kRange) &&
                              !(std::isfinite(k.x[i]) && std::isfinite(k.y[i]) && std::isfinite(k.z[i]));
-        ++histogram[i & 3][std::size_t(invalid ? PointCode::kInvalid : code)];
+        ++histogram[i & 3][invalid ? std::size_t(PointCode::kInvalid) : std::size_t(raw)];
         continue;
       }
-      const std::uint32_t bin = bins_.bin_from_u(k.u[i], k.bx[i], k.by[i]);
+      const float u = fast.position(fast_atan2(k.by[i], k.bx[i]));
+      std::uint32_t bin = fast.bin(u);
+      if (bin == AngleBins::kOutside) bin = bins_.bin_from_u(u, k.bx[i], k.by[i]);
       if (bin == AngleBins::kOutside) {
         ++histogram[i & 3][std::size_t(PointCode::kFov)];
         continue;
       }
+      const auto code = static_cast<PointCode>(raw);
       ++histogram[i & 3][std::size_t(code)];
       if (code == PointCode::kObstacle) {
         accumulator_.add_obstacle(bin, k.d2[i], static_cast<std::uint32_t>(first + i));
@@ -180,7 +180,7 @@ class Filter {
         accumulator_.add_floor(bin, k.d2[i]);
       } else {
         const float z = transform_.apply(k.x[i], k.y[i], k.z[i]).z();
-        accumulator_.add_hole(bin, k.d2[i], floor_crossing_d2(transform_.translation().z(), z, k.d2[i]));
+        accumulator_.add_hole(bin, floor_crossing_d2(transform_.translation().z(), z, k.d2[i]));
       }
     }
     for (const auto& h : histogram)

@@ -21,7 +21,7 @@ enum class NoReturn {
 /// Where the virtual wall of a hole bin goes when no floor was seen before
 /// the hole in that bin (the sensor cannot see the floor in front of it).
 enum class StairWallPolicy {
-  kAtFloorCrossing,  ///< where the ray to the nearest hole point crosses the floor plane z = 0
+  kAtFloorCrossing,  ///< where the rays to the hole points first cross the floor plane z = 0 (may lie past the edge)
   kFixedDistance,    ///< at fixed_wall_distance_m, "directly in front of the robot" (paper 000)
 };
 
@@ -45,8 +45,14 @@ struct PffParams {
 
   // Stairs and holes (Fig. 4).
   bool detect_holes = true;              ///< false skips the virtual-wall stage entirely
-  std::uint32_t min_hole_points = 3;     ///< hole points a bin needs before it gets a wall (noise vote)
-  StairWallPolicy wall_policy = StairWallPolicy::kAtFloorCrossing;
+  /// Hole points a bin needs before it gets a wall (noise vote). 2 lets a
+  /// hole seen by one VLP-16 ring close a 0.4 deg bin (two 0.2 deg columns);
+  /// a single stray return never does.
+  std::uint32_t min_hole_points = 2;
+  /// Without floor seen before the hole, the paper puts the wall "directly
+  /// in front of the robot": the safe default, since the floor crossing may
+  /// lie past the real edge when the floor is hidden.
+  StairWallPolicy wall_policy = StairWallPolicy::kFixedDistance;
   float fixed_wall_distance_m = 0.5f;    ///< [m] wall distance for StairWallPolicy::kFixedDistance
 
   // Output.

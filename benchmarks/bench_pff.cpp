@@ -1,0 +1,155 @@
+// Paper 000 Table II on simulated frames: PFF per frame for a camera (60 deg,
+// 307,200 points) and a VLP-16 (360 and 180 deg, ~28,800 points), h_r = 40
+// cm, without and with stairs. In the same binary and on the same frames:
+// the streaming read of the cloud (the memory floor) and the naive
+// converter most ROS users run today (pointcloud_to_laserscan's loop).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <vector>
+
+#include "pff_frames.hpp"
+#include "travkit/pff/pff.hpp"
+
+namespace {
+
+using bench::Row;
+using bench::Sensor;
+
+const bench::Frame& frame(const Row& row) {
+  static std::map<int, bench::Frame> cache;
+  const int key = (row.sensor == Sensor::kCamera ? 1000 : 0) + int(row.fov_deg) * 2 + (row.stairs ? 1 : 0);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, bench::make_frame(row)).first;
+  return it->second;
+}
+
+template <class Cloud>
+void report(benchmark::State& state, const Cloud& cloud) {
+  const auto n = static_cast<std::int64_t>(cloud.size());
+  state.SetItemsProcessed(state.iterations() * n);
+  state.counters["points"] = static_cast<double>(n);
+  // Inverted rate of n * 1e-9 items per second: nanoseconds per point.
+  state.counters["ns_per_point"] = benchmark::Counter(
+      static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+template <class Cloud>
+void run_pff(benchmark::State& state, const Row& row, const Cloud& cloud) {
+  travkit::pff::Filter filter(frame(row).params);
+  for (auto _ : state) benchmark::DoNotOptimize(filter.process(cloud).ranges.data());
+  state.counters["filled_beams"] = filter.stats().filled_bins;
+  state.counters["wall_beams"] = filter.stats().wall_bins;
+  report(state, cloud);
+}
+
+// Touches every coordinate once with independent accumulators: no filter
+// over the same cloud can be faster than this.
+template <class Cloud>
+void run_stream(benchmark::State& state, const Cloud& cloud) {
+  for (auto _ : state) {
+    float sx = 0, sy = 0, sz = 0, tx = 0, ty = 0, tz = 0;
+    std::size_t i = 0;
+    for (; i + 1 < cloud.size(); i += 2) {
+      sx += travkit::point_x(cloud[i]);
+      sy += travkit::point_y(cloud[i]);
+      sz += travkit::point_z(cloud[i]);
+      tx += travkit::point_x(cloud[i + 1]);
+      ty += travkit::point_y(cloud[i + 1]);
+      tz += travkit::point_z(cloud[i + 1]);
+    }
+    if (i < cloud.size()) sx += travkit::point_x(cloud[i]);
+    benchmark::DoNotOptimize(sx + sy + sz + tx + ty + tz);
+  }
+  report(state, cloud);
+}
+
+// pointcloud_to_laserscan's loop, with the transform into the base frame
+// it gets from tf2: per point a NaN test, the height test, hypot and atan2
+// in double, and the minimum per bin.
+template <class Cloud>
+void run_naive(benchmark::State& state, const Row& row, const Cloud& cloud) {
+  const travkit::pff::PffParams& p = frame(row).params;
+  const Eigen::Matrix3d R = p.T_base_sensor.linear().cast<double>();
+  const double h = double(p.T_base_sensor.translation().z());
+  const double angle_min = -travkit::deg_to_rad(double(p.fov_deg)) / 2, increment = travkit::deg_to_rad(double(p.resolution_deg));
+  const auto beams = static_cast<std::size_t>(double(p.fov_deg) / double(p.resolution_deg)) + 1;
+  std::vector<double> ranges(beams);
+  for (auto _ : state) {
+    std::fill(ranges.begin(), ranges.end(), std::numeric_limits<double>::infinity());
+    for (const auto& q : cloud) {
+      const Eigen::Vector3d s(travkit::point_x(q), travkit::point_y(q), travkit::point_z(q));
+      if (std::isnan(s.x()) || std::isnan(s.y()) || std::isnan(s.z())) continue;
+      const Eigen::Vector3d b = R * s + Eigen::Vector3d(0, 0, h);
+      if (b.z() > double(p.robot_height_m) || b.z() < double(p.min_obstacle_height_m)) continue;
+      const double range = std::hypot(b.x(), b.y());
+      if (range < double(p.range_min_m) || range > double(p.range_max_m)) continue;
+      const double angle = std::atan2(b.y(), b.x());
+      if (angle < angle_min - increment / 2 || angle > -angle_min + increment / 2) continue;
+      const auto index = static_cast<std::size_t>((angle - angle_min) / increment + 0.5);
+      if (index < beams && range < ranges[index]) ranges[index] = range;
+    }
+    benchmark::DoNotOptimize(ranges.data());
+  }
+  report(state, cloud);
+}
+
+constexpr Row kCamera60_NoStairs{Sensor::kCamera, 60.0f, false}, kCamera60_Stairs{Sensor::kCamera, 60.0f, true},
+    kVlp360_NoStairs{Sensor::kVlp16, 360.0f, false}, kVlp360_Stairs{Sensor::kVlp16, 360.0f, true},
+    kVlp180_NoStairs{Sensor::kVlp16, 180.0f, false}, kVlp180_Stairs{Sensor::kVlp16, 180.0f, true};
+
+#define TRAVKIT_TABLE2_ROW(name, row, member)                                                   \
+  void BM_Pff_##name(benchmark::State& s) { run_pff(s, row, frame(row).member); }             \
+  void BM_StreamRead_##name(benchmark::State& s) { run_stream(s, frame(row).member); }         \
+  void BM_Naive_##name(benchmark::State& s) { run_naive(s, row, frame(row).member); }         \
+  BENCHMARK(BM_Pff_##name);                                                                   \
+  BENCHMARK(BM_StreamRead_##name);                                                            \
+  BENCHMARK(BM_Naive_##name)
+
+TRAVKIT_TABLE2_ROW(Camera60_NoStairs, kCamera60_NoStairs, camera);
+TRAVKIT_TABLE2_ROW(Vlp360_NoStairs, kVlp360_NoStairs, lidar);
+TRAVKIT_TABLE2_ROW(Vlp180_NoStairs, kVlp180_NoStairs, lidar);
+TRAVKIT_TABLE2_ROW(Camera60_Stairs, kCamera60_Stairs, camera);
+TRAVKIT_TABLE2_ROW(Vlp360_Stairs, kVlp360_Stairs, lidar);
+TRAVKIT_TABLE2_ROW(Vlp180_Stairs, kVlp180_Stairs, lidar);
+
+// The depth-image path against building the cloud first, on the camera
+// frame with stairs.
+void BM_PffDepth_Camera60(benchmark::State& state) {
+  const bench::Frame& f = frame(kCamera60_Stairs);
+  travkit::pff::DepthImageFilter filter(f.params, bench::camera_intrinsics());
+  for (auto _ : state) benchmark::DoNotOptimize(filter.process(f.depth_mm.data(), 640, 480).ranges.data());
+  report(state, f.depth_mm);
+}
+BENCHMARK(BM_PffDepth_Camera60);
+
+void BM_DepthToCloudThenPff_Camera60(benchmark::State& state) {
+  const bench::Frame& f = frame(kCamera60_Stairs);
+  const travkit::sensors::DepthRays rays(bench::camera_intrinsics());
+  travkit::pff::Filter filter(f.params);
+  std::vector<Eigen::Vector3f> cloud;
+  for (auto _ : state) {
+    travkit::sensors::back_project(rays, f.depth_mm.data(), 640, 480, cloud);
+    benchmark::DoNotOptimize(filter.process(cloud).ranges.data());
+  }
+  report(state, f.depth_mm);
+}
+BENCHMARK(BM_DepthToCloudThenPff_Camera60);
+
+// PFF's cost against cloud size: VLP-16 frames of the stairs room repeated
+// to N points, to show it is linear.
+void BM_Pff_Complexity(benchmark::State& state) {
+  const bench::Frame& f = frame(kVlp360_Stairs);
+  std::vector<travkit::sim::LidarPoint> cloud;
+  while (cloud.size() < std::size_t(state.range(0))) cloud.insert(cloud.end(), f.lidar.begin(), f.lidar.end());
+  cloud.resize(std::size_t(state.range(0)));
+  travkit::pff::Filter filter(f.params);
+  for (auto _ : state) benchmark::DoNotOptimize(filter.process(cloud).ranges.data());
+  state.SetComplexityN(state.range(0));
+  report(state, cloud);
+}
+BENCHMARK(BM_Pff_Complexity)->RangeMultiplier(4)->Range(1 << 12, 1 << 20)->Complexity(benchmark::oN);
+
+}  // namespace

@@ -1,0 +1,790 @@
+// Runs the Point-cloud Fast Filter (paper 000, Sec. III) over one recorded or
+// simulated cloud and shows what it did: the statistics of every stage, the
+// time process() takes, the scan as CSV and a top view of the points by
+// vertical band with the scan and its virtual walls drawn over them.
+//
+//   pff_scan --input FILE [--format pcd|kitti] [--h-r M] [--sensor-height M]
+//            [--min-obstacle-height M] [--fov-deg D] [--res-deg D] [--no-stairs]
+//            [--csv scan.csv] [--png out.png]      (pff_scan --help lists the rest)
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "png_writer.hpp"
+#include "travkit/io/pcd.hpp"
+#include "travkit/pff/pff.hpp"
+#include "travkit/sensors/depth_camera.hpp"
+#include "travkit/viz/viz.hpp"
+
+namespace {
+
+using travkit::pff::Band;
+using travkit::pff::Filter;
+using travkit::viz::Rgb;
+using travkit::viz::RgbImage;
+using travkit::viz::TopView;
+
+constexpr const char* kHelp = R"(usage: pff_scan --input FILE [options]
+
+Runs the Point-cloud Fast Filter (paper 000, Sec. III) over one cloud and
+prints what each stage kept, the resulting laser scan and how long
+process() took (median over --runs runs).
+
+input
+  --input FILE               the cloud (required): a PCD file (ascii, binary or
+                             binary_compressed) or a KITTI .bin (float32 x y z intensity)
+  --format pcd|kitti         file format (default: from the extension, .pcd or .bin)
+sensor mounting (the cloud's frame -> the base frame, z = 0 on the floor)
+  --sensor-height M          h_f, the sensor's height above the floor [m] (default 0.40)
+  --pitch-deg D              the sensor is tilted nose-down by D degrees (default 0)
+  --rotate-optical           the cloud is in a camera optical frame (z forward, x right,
+                             y down), as depth cameras write it
+  --gravity GX,GY,GZ         accelerometer reading at rest in the cloud's frame (any
+                             unit, pointing up): levels the cloud; replaces --pitch-deg
+filter
+  --h-r M                    robot height h_r: higher points are dropped [m] (default 0.40)
+  --min-obstacle-height M    ground clearance: lower points are no obstacle [m] (default 0.05)
+  --fov-deg D                horizontal field of view theta, centred on +x [deg] (default 360)
+  --res-deg D                angle-bin width R [deg] (default 0.4)
+  --no-stairs                no hole detection, no virtual walls (detect_holes = false)
+  --no-return inf|nan|max+1  range of a beam that saw nothing (default inf)
+outputs
+  --csv FILE                 the scan: header angle_rad,range_m, one row per beam
+  --png FILE                 top view: points by band, the scan, virtual walls, the sensor
+  --area XMIN,XMAX,YMIN,YMAX picture area in the scan frame [m] (default: the points
+                             within 8 m of the sensor)
+  --pixel-m M                picture resolution [m per pixel] (default: from the area)
+  --runs N                   time process() over N runs (default 20)
+  --summary                  print one line instead of the full report
+  -h, --help                 this text
+
+Exit status: 0 on success, 1 when an output file cannot be written, 2 for bad
+arguments, invalid parameters or an unreadable or malformed input file.
+)";
+
+// ---------------------------------------------------------------- arguments
+
+/// A bad command line; main prints it as one line and exits with 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class Format { kAuto, kPcd, kKitti };
+
+struct Options {
+  std::string input;
+  Format format = Format::kAuto;
+  float robot_height_m = 0.40f;
+  float sensor_height_m = 0.40f;
+  float min_obstacle_height_m = 0.05f;
+  float fov_deg = 360.0f;
+  float resolution_deg = 0.4f;
+  float pitch_deg = 0.0f;
+  bool stairs = true;
+  bool rotate_optical = false;
+  std::optional<Eigen::Vector3f> gravity;
+  travkit::pff::NoReturn no_return = travkit::pff::NoReturn::kInfinity;
+  std::string csv_path;
+  std::string png_path;
+  std::optional<std::array<float, 4>> area;  // x_min, x_max, y_min, y_max [m]
+  std::optional<float> pixel_m;
+  int runs = 20;
+  bool summary = false;
+  bool help = false;
+};
+
+float parse_float(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const float value = std::strtof(text.c_str(), &end);
+  // strtof accepts "inf" and "nan"; no parameter here means either.
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) {
+    throw UsageError(flag + ": '" + text + "' is not a finite number");
+  }
+  return value;
+}
+
+std::vector<float> parse_list(const std::string& flag, const std::string& text, std::size_t count) {
+  std::vector<float> values;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    values.push_back(parse_float(flag, text.substr(start, comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (values.size() != count) {
+    throw UsageError(flag + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+  }
+  return values;
+}
+
+int parse_runs(const std::string& text) {
+  const float runs = parse_float("--runs", text);
+  if (!(runs >= 1.0f && runs <= 10000.0f) || runs != std::floor(runs)) {
+    throw UsageError("--runs: '" + text + "' must be a whole number in [1, 10000]");
+  }
+  return static_cast<int>(runs);
+}
+
+travkit::pff::NoReturn parse_no_return(const std::string& text) {
+  if (text == "inf") return travkit::pff::NoReturn::kInfinity;
+  if (text == "nan") return travkit::pff::NoReturn::kNaN;
+  if (text == "max+1") return travkit::pff::NoReturn::kRangeMaxPlusOne;
+  throw UsageError("--no-return: '" + text + "' must be inf, nan or max+1");
+}
+
+/// Flags without a value; false when `flag` is not one.
+bool apply_switch(Options& o, const std::string& flag) {
+  if (flag == "--no-stairs") {
+    o.stairs = false;
+  } else if (flag == "--rotate-optical") {
+    o.rotate_optical = true;
+  } else if (flag == "--summary") {
+    o.summary = true;
+  } else if (flag == "--help" || flag == "-h") {
+    o.help = true;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+constexpr std::array<const char*, 15> kValueFlags = {
+    "--input",   "--format",  "--h-r", "--sensor-height", "--min-obstacle-height",
+    "--fov-deg", "--res-deg", "--pitch-deg", "--gravity", "--no-return",
+    "--csv",     "--png",     "--area", "--pixel-m", "--runs"};
+
+bool takes_value(const std::string& flag) {
+  return std::find(kValueFlags.begin(), kValueFlags.end(), flag) != kValueFlags.end();
+}
+
+void apply_value(Options& o, const std::string& flag, const std::string& v) {
+  if (flag == "--input") {
+    o.input = v;
+  } else if (flag == "--format") {
+    if (v != "pcd" && v != "kitti") throw UsageError("--format: '" + v + "' must be pcd or kitti");
+    o.format = v == "pcd" ? Format::kPcd : Format::kKitti;
+  } else if (flag == "--h-r") {
+    o.robot_height_m = parse_float(flag, v);
+  } else if (flag == "--sensor-height") {
+    o.sensor_height_m = parse_float(flag, v);
+  } else if (flag == "--min-obstacle-height") {
+    o.min_obstacle_height_m = parse_float(flag, v);
+  } else if (flag == "--fov-deg") {
+    o.fov_deg = parse_float(flag, v);
+  } else if (flag == "--res-deg") {
+    o.resolution_deg = parse_float(flag, v);
+  } else if (flag == "--pitch-deg") {
+    o.pitch_deg = parse_float(flag, v);
+  } else if (flag == "--gravity") {
+    const std::vector<float> g = parse_list(flag, v, 3);
+    o.gravity = Eigen::Vector3f(g[0], g[1], g[2]);
+    if (o.gravity->squaredNorm() == 0.0f) throw UsageError("--gravity: the vector must not be zero");
+  } else if (flag == "--no-return") {
+    o.no_return = parse_no_return(v);
+  } else if (flag == "--csv") {
+    o.csv_path = v;
+  } else if (flag == "--png") {
+    o.png_path = v;
+  } else if (flag == "--area") {
+    const std::vector<float> a = parse_list(flag, v, 4);
+    if (!(a[1] > a[0] && a[3] > a[2])) throw UsageError("--area: need XMIN < XMAX and YMIN < YMAX, got '" + v + "'");
+    o.area = std::array<float, 4>{a[0], a[1], a[2], a[3]};
+  } else if (flag == "--pixel-m") {
+    o.pixel_m = parse_float(flag, v);
+    if (!(*o.pixel_m >= 0.0005f && *o.pixel_m <= 1.0f)) throw UsageError("--pixel-m: '" + v + "' must be in [0.0005, 1]");
+  } else if (flag == "--runs") {
+    o.runs = parse_runs(v);
+  } else {
+    throw UsageError("unknown option '" + flag + "' (see --help)");
+  }
+}
+
+/// \throw UsageError for an unknown flag, a missing or malformed value, or no --input.
+Options parse_args(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("-", 0) != 0) throw UsageError("unexpected argument '" + arg + "' (see --help)");
+    // --flag=value is accepted as well as --flag value.
+    const std::size_t equals = arg.find('=');
+    const std::string flag = arg.substr(0, equals);
+    if (apply_switch(o, flag)) {
+      if (equals != std::string::npos) throw UsageError(flag + " takes no value");
+      continue;
+    }
+    if (!takes_value(flag)) {
+      throw UsageError("unknown option '" + flag + "' (see --help)");
+    }
+    std::string value;
+    if (equals != std::string::npos) {
+      value = arg.substr(equals + 1);
+    } else if (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) {
+      value = argv[++i];
+    } else {
+      throw UsageError("missing value for " + flag);
+    }
+    apply_value(o, flag, value);
+  }
+  if (!o.help && o.input.empty()) throw UsageError("--input FILE is required (see --help)");
+  return o;
+}
+
+// ---------------------------------------------------------------- input
+
+/// One point of a KITTI velodyne .bin file; point_traits reads x, y, z.
+struct KittiPoint {
+  float x, y, z, intensity;
+};
+
+struct LoadedCloud {
+  Format format = Format::kPcd;
+  travkit::io::PcdCloud pcd;  // kept alive: the view points into it
+  std::vector<KittiPoint> kitti;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string base_name(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+Format resolve_format(const Options& o) {
+  if (o.format != Format::kAuto) return o.format;
+  if (ends_with(o.input, ".pcd")) return Format::kPcd;
+  if (ends_with(o.input, ".bin")) return Format::kKitti;
+  throw UsageError("cannot tell the format of '" + o.input + "' from its extension: use --format pcd|kitti");
+}
+
+float load_le_float(const unsigned char* bytes) {
+  const std::uint32_t bits = std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8 | std::uint32_t(bytes[2]) << 16 |
+                             std::uint32_t(bytes[3]) << 24;
+  float value;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
+}
+
+/// \throw travkit::Error when the file cannot be opened or read.
+std::vector<unsigned char> read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) travkit::detail::throw_error("cannot open KITTI file '", path, "'");
+  try {
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.bad()) return bytes;
+  } catch (const std::exception&) {
+    // libstdc++ throws from the stream buffer for a directory; same message.
+  }
+  travkit::detail::throw_error("cannot read KITTI file '", path, "'");
+}
+
+/// KITTI stores little-endian float32 x y z intensity, 16 bytes a point.
+/// \throw travkit::Error when the file cannot be read or its size is not a multiple of 16.
+std::vector<KittiPoint> read_kitti(const std::string& path) {
+  const std::vector<unsigned char> bytes = read_bytes(path);
+  if (bytes.size() % 16 != 0) {
+    travkit::detail::throw_error("KITTI file '", path, "' has ", bytes.size(),
+                                 " bytes, not a multiple of 16 (float32 x y z intensity per point)");
+  }
+  std::vector<KittiPoint> points(bytes.size() / 16);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const unsigned char* p = &bytes[16 * i];
+    points[i] = {load_le_float(p), load_le_float(p + 4), load_le_float(p + 8), load_le_float(p + 12)};
+  }
+  return points;
+}
+
+/// \throw travkit::Error for an unreadable or malformed file.
+LoadedCloud load(const Options& o) {
+  LoadedCloud cloud;
+  cloud.format = resolve_format(o);
+  if (cloud.format == Format::kPcd) {
+    cloud.pcd = travkit::io::read_pcd_file(o.input);
+    (void)cloud.pcd.view();  // checks now that x, y, z are there, before any timing
+  } else {
+    cloud.kitti = read_kitti(o.input);
+  }
+  return cloud;
+}
+
+/// Calls f with the cloud as the type the filter reads.
+template <class F>
+void with_cloud(const LoadedCloud& cloud, F&& f) {
+  if (cloud.format == Format::kPcd) {
+    f(cloud.pcd.view());
+  } else {
+    f(cloud.kitti);
+  }
+}
+
+// ---------------------------------------------------------------- filtering
+
+travkit::pff::PffParams make_params(const Options& o) {
+  travkit::pff::PffParams p = travkit::pff::PffParams::with_sensor_height(o.sensor_height_m);
+  // Pitch first tilts the sensor's body; an optical-frame cloud is turned
+  // into that body frame before it.
+  p.T_base_sensor = travkit::make_pose(0.0f, 0.0f, o.sensor_height_m, 0.0f, travkit::deg_to_rad(o.pitch_deg), 0.0f);
+  if (o.rotate_optical) p.T_base_sensor = p.T_base_sensor * travkit::sensors::T_body_optical();
+  p.robot_height_m = o.robot_height_m;
+  p.min_obstacle_height_m = o.min_obstacle_height_m;
+  p.fov_deg = o.fov_deg;
+  p.resolution_deg = o.resolution_deg;
+  p.detect_holes = o.stairs;
+  p.no_return = o.no_return;
+  return p;
+}
+
+struct Timing {
+  double median_ms = 0.0;
+  double min_ms = 0.0;
+};
+
+template <class Cloud>
+Timing time_process(Filter& filter, const Cloud& cloud, const Options& o) {
+  std::vector<double> ms;
+  for (int run = 0; run < o.runs; ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    if (o.gravity) {
+      filter.process(cloud, 0.0, *o.gravity);
+    } else {
+      filter.process(cloud, 0.0);
+    }
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  const std::size_t n = ms.size();
+  return {n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]), ms.front()};
+}
+
+// ---------------------------------------------------------------- report
+
+void print_report(const Options& o, const Filter& filter, const Timing& t) {
+  const travkit::pff::FrameStats& s = filter.stats();
+  const travkit::pff::PffParams& p = filter.params();
+  const travkit::LaserScan& scan = filter.scan();
+  std::printf("input     %s (%s)\n", o.input.c_str(), resolve_format(o) == Format::kPcd ? "pcd" : "kitti");
+  std::printf("params    h_r %.3f m, sensor height %.3f m, min obstacle %.3f m, floor tolerance %.3f m, "
+              "hole depth %.3f m\n          fov %g deg, R %g deg, range [%g, %g] m, stairs %s%s%s%s\n",
+              double(p.robot_height_m), double(p.sensor_height_m()), double(p.min_obstacle_height_m),
+              double(p.floor_tolerance_m), double(p.hole_depth_m), double(p.fov_deg), double(p.resolution_deg),
+              double(p.range_min_m), double(p.range_max_m), p.detect_holes ? "on" : "off",
+              o.rotate_optical ? ", optical frame" : "", o.pitch_deg != 0.0f ? ", pitched" : "",
+              o.gravity ? ", levelled by gravity" : "");
+  std::printf("stats     input_points    %llu\n", static_cast<unsigned long long>(s.input_points));
+  const std::pair<const char*, std::uint64_t> rows[] = {
+      {"dropped_invalid", s.dropped_invalid}, {"dropped_range", s.dropped_range},
+      {"dropped_height", s.dropped_height},   {"dropped_fov", s.dropped_fov},
+      {"floor_points", s.floor_points},       {"obstacle_points", s.obstacle_points},
+      {"hole_points", s.hole_points},         {"hole_bins", s.hole_bins},
+      {"wall_bins", s.wall_bins},             {"filled_bins", s.filled_bins}};
+  for (const auto& [name, value] : rows) std::printf("          %-15s %llu\n", name, static_cast<unsigned long long>(value));
+  std::printf("scan      %zu beams from %.2f deg by %.3f deg: %u filled (%u by obstacles, %u by virtual walls)\n",
+              scan.ranges.size(), travkit::rad_to_deg(double(scan.angle_min)),
+              travkit::rad_to_deg(double(scan.angle_increment)), s.filled_bins, s.filled_bins - s.wall_bins,
+              s.wall_bins);
+  std::printf("process() median %.3f ms, min %.3f ms over %d runs\n", t.median_ms, t.min_ms, o.runs);
+}
+
+void print_summary(const Options& o, const Filter& filter, const Timing& t) {
+  const travkit::pff::FrameStats& s = filter.stats();
+  const travkit::pff::PffParams& p = filter.params();
+  std::printf("%s (h_r %.2f m, h_f %.2f m, fov %g deg): %llu points -> %u/%zu beams filled, %u virtual walls "
+              "(%u hole bins); process() %.2f ms%s%s\n",
+              base_name(o.input).c_str(), double(p.robot_height_m), double(p.sensor_height_m()), double(p.fov_deg),
+              static_cast<unsigned long long>(s.input_points), s.filled_bins, filter.scan().ranges.size(), s.wall_bins,
+              s.hole_bins, t.median_ms, o.png_path.empty() ? "" : " -> ", o.png_path.c_str());
+}
+
+/// \throw std::runtime_error when the file cannot be written.
+void write_csv(const std::string& path, const Filter& filter) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error("cannot write '" + path + "'");
+  std::fprintf(f, "angle_rad,range_m\n");
+  const std::vector<float>& ranges = filter.scan().ranges;
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const double angle = filter.bins().beam_angle(static_cast<std::uint32_t>(i));
+    const float r = ranges[i];
+    // Spelled out: printf gives "-nan" on some C libraries.
+    if (std::isnan(r)) {
+      std::fprintf(f, "%.6f,nan\n", angle);
+    } else if (std::isinf(r)) {
+      std::fprintf(f, "%.6f,inf\n", angle);
+    } else {
+      std::fprintf(f, "%.6f,%.4f\n", angle, double(r));
+    }
+  }
+  const bool failed = std::ferror(f) != 0;
+  if (std::fclose(f) != 0 || failed) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+// ---------------------------------------------------------------- text
+
+/// A 5 x 7 pixel glyph: one byte a row, bit 4 the leftmost column.
+struct Glyph {
+  char c;
+  std::array<std::uint8_t, 7> rows;
+};
+
+// Upper case, digits and the punctuation the legends use; lower case is
+// drawn as upper case, anything else as a blank.
+constexpr std::array<Glyph, 50> kFont = {{
+    {'A', {0x0E, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11}}, {'B', {0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E}},
+    {'C', {0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E}}, {'D', {0x1E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x1E}},
+    {'E', {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F}}, {'F', {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10}},
+    {'G', {0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F}}, {'H', {0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11}},
+    {'I', {0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E}}, {'J', {0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C}},
+    {'K', {0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11}}, {'L', {0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F}},
+    {'M', {0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11}}, {'N', {0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11}},
+    {'O', {0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}}, {'P', {0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10}},
+    {'Q', {0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D}}, {'R', {0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11}},
+    {'S', {0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E}}, {'T', {0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04}},
+    {'U', {0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}}, {'V', {0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04}},
+    {'W', {0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A}}, {'X', {0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11}},
+    {'Y', {0x11, 0x11, 0x0A, 0x04, 0x04, 0x04, 0x04}}, {'Z', {0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F}},
+    {'0', {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E}}, {'1', {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E}},
+    {'2', {0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F}}, {'3', {0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E}},
+    {'4', {0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02}}, {'5', {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E}},
+    {'6', {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E}}, {'7', {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08}},
+    {'8', {0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E}}, {'9', {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C}},
+    {'.', {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C}}, {',', {0x00, 0x00, 0x00, 0x00, 0x0C, 0x04, 0x08}},
+    {'-', {0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00}}, {'_', {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x1F}},
+    {':', {0x00, 0x0C, 0x0C, 0x00, 0x0C, 0x0C, 0x00}}, {'=', {0x00, 0x00, 0x1F, 0x00, 0x1F, 0x00, 0x00}},
+    {'/', {0x00, 0x01, 0x02, 0x04, 0x08, 0x10, 0x00}}, {'(', {0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02}},
+    {')', {0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08}}, {'+', {0x00, 0x04, 0x04, 0x1F, 0x04, 0x04, 0x00}},
+    {'<', {0x02, 0x04, 0x08, 0x10, 0x08, 0x04, 0x02}}, {'>', {0x08, 0x04, 0x02, 0x01, 0x02, 0x04, 0x08}},
+    {'%', {0x18, 0x19, 0x02, 0x04, 0x08, 0x13, 0x03}}, {'#', {0x0A, 0x0A, 0x1F, 0x0A, 0x1F, 0x0A, 0x0A}},
+}};
+
+constexpr int kTextScale = 2;
+constexpr int kCharWidth = 6 * kTextScale;   // 5 columns and a gap
+constexpr int kLineHeight = 10 * kTextScale;  // 7 rows and a gap
+
+int text_width(const std::string& text) { return int(text.size()) * kCharWidth; }
+
+void draw_text(RgbImage& image, int col, int row, const std::string& text, Rgb color) {
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = (text[k] >= 'a' && text[k] <= 'z') ? char(text[k] - 'a' + 'A') : text[k];
+    const auto glyph = std::find_if(kFont.begin(), kFont.end(), [c](const Glyph& g) { return g.c == c; });
+    if (glyph == kFont.end()) continue;
+    for (int r = 0; r < 7; ++r)
+      for (int b = 0; b < 5; ++b)
+        if (glyph->rows[std::size_t(r)] & (0x10 >> b))
+          for (int s = 0; s < kTextScale * kTextScale; ++s)
+            image.set(col + int(k) * kCharWidth + b * kTextScale + s % kTextScale, row + r * kTextScale + s / kTextScale,
+                      color);
+  }
+}
+
+// ---------------------------------------------------------------- picture
+
+namespace palette {
+constexpr Rgb kFaint{232, 232, 232};      // outside the field of view or the range limits
+constexpr Rgb kAbove{185, 185, 185};      // above h_r: dropped
+constexpr Rgb kClearance{222, 200, 140};  // between the floor and min_obstacle_height: dropped
+constexpr Rgb kFloor{150, 215, 150};
+constexpr Rgb kHole{40, 90, 220};
+constexpr Rgb kObstacle{235, 90, 20};
+constexpr Rgb kScan{0, 0, 0};
+constexpr Rgb kWall{225, 0, 200};
+constexpr Rgb kGrid{238, 238, 238};
+constexpr Rgb kFovEdge{140, 140, 140};
+}  // namespace palette
+
+/// The drawing order: later layers are drawn over earlier ones, so the
+/// points that decide the scan stay visible.
+enum class Layer : std::uint8_t { kFaint, kAbove, kClearance, kFloor, kHole, kObstacle, kCount };
+
+constexpr std::array<Rgb, std::size_t(Layer::kCount)> kLayerColors = {
+    palette::kFaint, palette::kAbove, palette::kClearance, palette::kFloor, palette::kHole, palette::kObstacle};
+
+struct PicturePoint {
+  float x, y;  // scan frame [m]
+  Layer layer;
+};
+
+/// The layer of a point, tested in the order FrameStats counts drops:
+/// invalid, range, height, field of view.
+std::optional<Layer> layer_of(const Filter::Classified& c) {
+  if (c.band == Band::kInvalid) return std::nullopt;
+  if (!c.in_range) return Layer::kFaint;
+  if (c.band == Band::kAboveRobot) return Layer::kAbove;
+  if (c.band == Band::kClearance) return Layer::kClearance;
+  if (c.bin == travkit::pff::AngleBins::kOutside) return Layer::kFaint;
+  return c.band == Band::kObstacle ? Layer::kObstacle : c.band == Band::kFloor ? Layer::kFloor : Layer::kHole;
+}
+
+template <class Cloud>
+std::vector<PicturePoint> classify_points(const Filter& filter, const Cloud& cloud) {
+  std::vector<PicturePoint> points;
+  points.reserve(travkit::cloud_size(cloud));
+  travkit::for_each_point(cloud, [&](std::size_t, float x, float y, float z) {
+    const Filter::Classified c = filter.classify(x, y, z);
+    if (const std::optional<Layer> layer = layer_of(c)) points.push_back({c.base.x(), c.base.y(), *layer});
+  });
+  return points;
+}
+
+/// Where each beam with a range ends, in the scan frame.
+struct BeamEnd {
+  double x, y, range;
+  bool wall;
+};
+
+std::vector<std::optional<BeamEnd>> beam_ends(const Filter& filter) {
+  const travkit::LaserScan& scan = filter.scan();
+  std::vector<std::optional<BeamEnd>> ends(scan.ranges.size());
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    if (!scan.is_hit(scan.ranges[i])) continue;
+    const double r = double(scan.ranges[i]);
+    const double a = filter.bins().beam_angle(static_cast<std::uint32_t>(i));
+    ends[i] = BeamEnd{r * std::cos(a), r * std::sin(a), r,
+                      filter.winners()[i] == travkit::pff::BinAccumulator::kVirtualWall};
+  }
+  return ends;
+}
+
+constexpr double kViewRadius = 8.0;  // [m] default picture: the points this near
+
+TopView choose_view(const Options& o, const std::vector<PicturePoint>& points) {
+  double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;  // the sensor is always in the picture
+  if (o.area) {
+    x0 = (*o.area)[0], x1 = (*o.area)[1], y0 = (*o.area)[2], y1 = (*o.area)[3];
+  } else {
+    for (const PicturePoint& p : points) {
+      const double x = double(p.x), y = double(p.y);
+      if (x * x + y * y > kViewRadius * kViewRadius) continue;
+      x0 = std::min(x0, double(p.x)), x1 = std::max(x1, double(p.x));
+      y0 = std::min(y0, double(p.y)), y1 = std::max(y1, double(p.y));
+    }
+    x0 -= 0.3, x1 += 0.3, y0 -= 0.3, y1 += 0.3;
+  }
+  // About 1000 pixels across the longer side, between 4 mm and 2 cm a pixel.
+  const double pixel = o.pixel_m ? double(*o.pixel_m) : std::clamp(std::max(x1 - x0, y1 - y0) / 1000.0, 0.004, 0.02);
+  return TopView(x0, x1, y0, y1, pixel);
+}
+
+void draw_grid(RgbImage& image, const TopView& view) {
+  const Eigen::Vector2d lo = view.world(0, view.height() - 1), hi = view.world(view.width() - 1, 0);
+  for (double x = std::ceil(lo.x()); x <= hi.x(); x += 1.0) {
+    const int c = view.pixel(x, 0.0).x();
+    image.line(c, 0, c, view.height() - 1, palette::kGrid);
+  }
+  for (double y = std::ceil(lo.y()); y <= hi.y(); y += 1.0) {
+    const int r = view.pixel(0.0, y).y();
+    image.line(0, r, view.width() - 1, r, palette::kGrid);
+  }
+}
+
+void draw_points(RgbImage& image, const TopView& view, const std::vector<PicturePoint>& points) {
+  // Dense clouds (depth cameras) at one pixel a point; sparse LiDAR clouds a bit bigger.
+  const int radius = points.size() > 100000 ? 0 : 1;
+  for (std::size_t layer = 0; layer < std::size_t(Layer::kCount); ++layer) {
+    for (const PicturePoint& p : points) {
+      if (std::size_t(p.layer) != layer) continue;
+      const Eigen::Vector2i px = view.pixel(p.x, p.y);
+      image.dot(px.x(), px.y(), radius, kLayerColors[layer]);
+    }
+  }
+}
+
+/// The two edges of a field of view below 360 deg, dashed, out to 30 m.
+void draw_fov_edges(RgbImage& image, const TopView& view, const Filter& filter) {
+  if (filter.bins().full_circle()) return;
+  for (const double a : {filter.bins().half_fov(), -filter.bins().half_fov()}) {
+    for (double r = 0.0; r < 30.0; r += 0.2) {  // dashes of 10 cm; line() clips what leaves the picture
+      const Eigen::Vector2i p0 = view.pixel(r * std::cos(a), r * std::sin(a));
+      const Eigen::Vector2i p1 = view.pixel((r + 0.1) * std::cos(a), (r + 0.1) * std::sin(a));
+      image.line(p0.x(), p0.y(), p1.x(), p1.y(), palette::kFovEdge);
+    }
+  }
+}
+
+/// The scan as a polyline through the beams' ends (broken at jumps, so
+/// separate objects stay separate), each end a dot; virtual walls in magenta
+/// across their whole bin.
+void draw_scan(RgbImage& image, const TopView& view, const Filter& filter) {
+  const std::vector<std::optional<BeamEnd>> ends = beam_ends(filter);
+  const std::size_t n = ends.size();
+  const bool closed = filter.bins().full_circle();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = i + 1 < n ? i + 1 : 0;
+    if (!ends[i] || !ends[j] || (j == 0 && !closed)) continue;
+    if (std::abs(ends[i]->range - ends[j]->range) > 0.1 + 0.05 * ends[i]->range) continue;
+    const Eigen::Vector2i a = view.pixel(ends[i]->x, ends[i]->y), b = view.pixel(ends[j]->x, ends[j]->y);
+    image.line(a.x(), a.y(), b.x(), b.y(), palette::kScan);
+  }
+  const double half = 0.5 * filter.bins().increment();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!ends[i]) continue;
+    const Eigen::Vector2i c = view.pixel(ends[i]->x, ends[i]->y);
+    if (!ends[i]->wall) {
+      image.dot(c.x(), c.y(), 1, palette::kScan);
+      continue;
+    }
+    const double a = filter.bins().beam_angle(static_cast<std::uint32_t>(i)), r = ends[i]->range;
+    const Eigen::Vector2i p0 = view.pixel(r * std::cos(a - half), r * std::sin(a - half));
+    const Eigen::Vector2i p1 = view.pixel(r * std::cos(a + half), r * std::sin(a + half));
+    for (int d = -1; d <= 1; ++d) image.line(p0.x() + d, p0.y(), p1.x() + d, p1.y(), palette::kWall);
+    image.dot(c.x(), c.y(), 2, palette::kWall);
+  }
+}
+
+/// The scan origin (the sensor's footprint) with a tick along +x.
+void draw_sensor(RgbImage& image, const TopView& view) {
+  const Eigen::Vector2i c = view.pixel(0.0, 0.0), tip = view.pixel(0.4, 0.0);
+  for (int d = -1; d <= 1; ++d) image.line(c.x(), c.y() + d, tip.x(), tip.y() + d, palette::kScan);
+  image.dot(c.x(), c.y(), 5, palette::kScan);
+  image.dot(c.x(), c.y(), 3, travkit::viz::colors::kWhite);
+  image.dot(c.x(), c.y(), 1, palette::kScan);
+}
+
+std::string fixed(double value, int decimals) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+std::vector<std::string> caption(const Options& o, const Filter& filter) {
+  const travkit::pff::PffParams& p = filter.params();
+  const travkit::pff::FrameStats& s = filter.stats();
+  return {base_name(o.input) + (o.gravity ? "  (levelled)" : ""),
+          "H_R " + fixed(p.robot_height_m, 2) + " M   H_F " + fixed(p.sensor_height_m(), 2) + " M   FOV " +
+              fixed(p.fov_deg, 0) + "   R " + fixed(p.resolution_deg, 2) + " DEG   STAIRS " +
+              (p.detect_holes ? "ON" : "OFF"),
+          std::to_string(s.filled_bins) + "/" + std::to_string(filter.scan().ranges.size()) + " BEAMS FILLED   " +
+              std::to_string(s.wall_bins) + " VIRTUAL WALLS   GRID 1 M"};
+}
+
+struct LegendItem {
+  Rgb color;
+  const char* label;
+};
+
+constexpr std::array<LegendItem, 8> kLegend = {{{palette::kObstacle, "obstacle"},
+                                                {palette::kFloor, "floor"},
+                                                {palette::kHole, "hole"},
+                                                {palette::kAbove, "above h_r"},
+                                                {palette::kClearance, "clearance"},
+                                                {palette::kFaint, "outside fov/range"},
+                                                {palette::kScan, "scan"},
+                                                {palette::kWall, "virtual wall"}}};
+
+/// The caption and the legend, flowed into rows no wider than `width`.
+int legend_height(int width, int caption_lines) {
+  int rows = 1, col = 8;
+  for (const LegendItem& item : kLegend) {
+    const int w = 2 * kLineHeight + text_width(item.label);
+    if (col + w > width && col > 8) ++rows, col = 8;
+    col += w;
+  }
+  return (caption_lines + rows) * kLineHeight + 16;
+}
+
+void draw_legend(RgbImage& image, int top, const std::vector<std::string>& lines) {
+  int row = top + 8;
+  for (const std::string& line : lines) {
+    draw_text(image, 8, row, line, palette::kScan);
+    row += kLineHeight;
+  }
+  int col = 8;
+  for (const LegendItem& item : kLegend) {
+    const int w = 2 * kLineHeight + text_width(item.label);
+    if (col + w > image.width() && col > 8) row += kLineHeight, col = 8;
+    const int swatch = kLineHeight / 2 - 2;
+    image.dot(col + swatch, row + swatch - 2, swatch, item.color);
+    draw_text(image, col + kLineHeight + 2, row, item.label, palette::kScan);
+    col += w;
+  }
+}
+
+template <class Cloud>
+RgbImage render(const Options& o, const Filter& filter, const Cloud& cloud) {
+  const std::vector<PicturePoint> points = classify_points(filter, cloud);
+  const TopView view = choose_view(o, points);
+  RgbImage map(view.width(), view.height(), travkit::viz::colors::kWhite);
+  draw_grid(map, view);
+  draw_points(map, view, points);
+  draw_fov_edges(map, view, filter);
+  draw_scan(map, view, filter);
+  draw_sensor(map, view);
+
+  const std::vector<std::string> lines = caption(o, filter);
+  int width = map.width();
+  for (const std::string& line : lines) width = std::max(width, text_width(line) + 16);
+  RgbImage out(width, map.height() + legend_height(width, int(lines.size())), travkit::viz::colors::kWhite);
+  for (int r = 0; r < map.height(); ++r)
+    for (int c = 0; c < map.width(); ++c) out.set(c, r, map.at(c, r));
+  out.line(0, map.height(), width - 1, map.height(), palette::kFovEdge);
+  draw_legend(out, map.height(), lines);
+  return out;
+}
+
+// ---------------------------------------------------------------- main
+
+/// One line for stderr: a message that quotes a malformed file may carry
+/// line breaks and other control bytes, shown as '?'.
+std::string one_line(std::string message) {
+  for (char& c : message) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = '?';
+  }
+  return message;
+}
+
+int run(const Options& o) {
+  const LoadedCloud loaded = load(o);
+  Filter filter(make_params(o));  // validates: travkit::Error names the bad field
+  with_cloud(loaded, [&](const auto& cloud) {
+    const Timing timing = time_process(filter, cloud, o);
+    if (o.summary) {
+      print_summary(o, filter, timing);
+    } else {
+      print_report(o, filter, timing);
+    }
+    if (!o.csv_path.empty()) write_csv(o.csv_path, filter);
+    if (!o.png_path.empty()) travkit_examples::write_png(o.png_path, render(o, filter, cloud));
+  });
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  try {
+    options = parse_args(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "pff_scan: %s\n", one_line(e.what()).c_str());
+    return 2;
+  }
+  if (options.help) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  try {
+    return run(options);
+  } catch (const UsageError& e) {  // the format could not be told from the name
+    std::fprintf(stderr, "pff_scan: %s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const travkit::Error& e) {  // invalid parameters, unreadable or malformed input
+    std::fprintf(stderr, "pff_scan: %s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const std::exception& e) {  // an output file could not be written
+    std::fprintf(stderr, "pff_scan: %s\n", one_line(e.what()).c_str());
+    return 1;
+  }
+}
