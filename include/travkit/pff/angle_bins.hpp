@@ -138,8 +138,9 @@ class AngleBins {
     [[nodiscard]] std::uint32_t bin(float u) const noexcept {
       const auto k = static_cast<std::int32_t>(u > 0.0f ? u : 0.0f);
       const float frac = u - static_cast<float>(k);
-      const bool safe = frac >= margin && frac <= 1.0f - margin && k < count && u <= wrap &&
-                        (full_circle || (u >= fov_low && u <= fov_high));
+      // Bitwise &: every test is cheap, and short-circuits would be branches.
+      const bool safe = (frac >= margin) & (frac <= 1.0f - margin) & (k < count) & (u <= wrap) &
+                        (full_circle | ((u >= fov_low) & (u <= fov_high)));
       return safe ? static_cast<std::uint32_t>(k) : kOutside;
     }
   };

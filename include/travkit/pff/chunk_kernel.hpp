@@ -2,8 +2,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "travkit/core/multiversion.hpp"
+#include "travkit/pff/angle_bins.hpp"
+#include "travkit/pff/fast_atan2.hpp"
 #include "travkit/pff/params.hpp"
 #include "travkit/pff/point_transform.hpp"
 
@@ -13,8 +16,8 @@ namespace travkit::pff {
 /// by the first test it fails: invalid, range, height, then (in the caller,
 /// which computes the angle) field of view.
 enum class PointCode : std::uint8_t {
-  kInvalid = 0,   ///< non-finite coordinate (set by the caller: the kernel reports it as kRange)
-  kRange = 1,     ///< horizontal distance outside [range_min, range_max], or not a number
+  kInvalid = 0,   ///< non-finite coordinate
+  kRange = 1,     ///< horizontal distance outside [range_min, range_max] (also finite points whose distance overflows)
   kHeight = 2,    ///< above h_r or in the ground-clearance band
   kFov = 3,       ///< outside [-theta/2, theta/2]
   kFloorOnly = 4, ///< floor, counted but not needed (holes off)
@@ -66,6 +69,7 @@ struct ChunkKernel {
     const float min_obstacle = s.min_obstacle, robot_height = s.robot_height;
     const float floor_low = -s.hole_depth, floor_high = s.floor_tolerance;
     const std::int32_t floor_code = s.holes ? 6 : 4;
+    const float fmax = std::numeric_limits<float>::max();
     // The tests use the quiet comparisons (std::isless...), which cannot
     // trap on NaN, and the code is built with masks (0 or all ones) and
     // bitwise and/or: a branch, a short-circuit or a comparison that may
@@ -80,16 +84,58 @@ struct ChunkKernel {
       const std::int32_t obstacle = mask(std::isgreaterequal(pz, min_obstacle) & std::islessequal(pz, robot_height));
       const std::int32_t floor = mask(std::isgreaterequal(pz, floor_low) & std::islessequal(pz, floor_high));
       const std::int32_t hole = mask(std::isless(pz, floor_low));
-      // A NaN or infinite coordinate fails the range test too; the caller
-      // tells those apart from far points (rare, so not worth a lane here).
       const std::int32_t in_range = mask(std::isgreaterequal(dist2, range_min2) & std::islessequal(dist2, range_max2));
+      const std::int32_t finite = mask(std::islessequal(std::fabs(x[i]), fmax) & std::islessequal(std::fabs(y[i]), fmax) &
+                                       std::islessequal(std::fabs(z[i]), fmax));
       std::int32_t c = choose(floor, floor_code, 2);  // 2: the clearance band or above h_r
       c = choose(hole, 7, c);
       c = choose(obstacle, 5, c);  // before floor: at z == floor_tolerance == min_obstacle it is an obstacle
-      code[i] = choose(in_range, c, 1);
+      code[i] = choose(finite, choose(in_range, c, 1), 0);
       bx[i] = px;
       by[i] = py;
       d2[i] = dist2;
+    }
+  }
+};
+
+/// Stage 2's angles for the kept points of a block, gathered by the caller
+/// into structure-of-arrays form: the angle, the bin position u and the bin,
+/// without branches so the loop vectorises. `bin` is -1 where u lies within
+/// the angle's error of a bin or field-of-view edge (or outside the field of
+/// view): the caller decides those with AngleBins::bin_from_u.
+struct AngleKernel {
+  static constexpr std::size_t kSize = ChunkKernel::kSize;
+
+  alignas(64) float x[kSize];           ///< scan-frame x [m] of kept points
+  alignas(64) float y[kSize];           ///< scan-frame y [m]
+  alignas(64) float d2[kSize];          ///< squared horizontal distance [m^2]
+  alignas(64) std::int32_t code[kSize]; ///< PointCode of the point
+  alignas(64) std::int32_t slot[kSize]; ///< index of the point in its ChunkKernel block
+  alignas(64) float u[kSize];           ///< AngleBins::position of the point's angle
+  alignas(64) std::int32_t bin[kSize];  ///< bin, or -1 when the caller must decide
+
+  /// Always the whole block, for the constant trip count; entries past the
+  /// caller's count hold stale values and are ignored.
+  TRAVKIT_MULTIVERSION void run(const AngleBins::FastPath& f) noexcept {
+    const float angle_min = f.angle_min, inv_increment = f.inv_increment, margin = f.margin;
+    const float fov_low = f.full_circle ? -1.0f : f.fov_low;
+    const float fov_high = f.full_circle ? std::numeric_limits<float>::max() : f.fov_high;
+    const float wrap = f.wrap;
+    const std::int32_t count = f.count;
+    const auto mask = [](bool b) { return -static_cast<std::int32_t>(b); };
+    for (std::size_t j = 0; j < kSize; ++j) {
+      const float position = (fast_atan2_lanes(y[j], x[j]) - angle_min) * inv_increment + 0.5f;
+      // Truncation is the floor for position > 0, and one instruction where
+      // floor() is a call without SSE4.1.
+      const std::int32_t k =
+          static_cast<std::int32_t>(travkit::detail::select_bits(std::isgreater(position, 0.0f), position, 0.0f));
+      const float frac = position - static_cast<float>(k);
+      const std::int32_t safe = mask(std::isgreaterequal(frac, margin) & std::islessequal(frac, 1.0f - margin) &
+                                     std::islessequal(position, wrap) & std::isgreaterequal(position, fov_low) &
+                                     std::islessequal(position, fov_high)) &
+                                mask(k < count);
+      u[j] = position;
+      bin[j] = (safe & k) | (~safe & -1);
     }
   }
 };

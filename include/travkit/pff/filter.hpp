@@ -152,39 +152,52 @@ class Filter {
   /// point, then the nearest obstacle, hole votes and floor border.
   void accumulate_block(std::size_t first, std::size_t count) {
     ChunkKernel& k = *kernel_;
+    AngleKernel& a = *angles_;
     k.run(setup_);
-    // Four interleaved histograms: consecutive points usually share a code,
-    // and one counter would make every increment wait for the previous one.
-    const AngleBins::FastPath fast = bins_.fast_path();
+    // Count every point, and gather the kept ones (obstacle, floor, hole)
+    // without a branch: each is written, and the slot advances only when
+    // it is kept. Four interleaved histograms, since consecutive points
+    // usually share a code and one counter would make every increment wait
+    // for the one before.
     std::uint32_t histogram[4][kPointCodes] = {};
+    std::size_t kept = 0;
     for (std::size_t i = 0; i < count; ++i) {
-      const std::int32_t raw = k.code[i];
-      if (raw < std::int32_t(PointCode::kObstacle)) {
-        const bool invalid = raw == std::int32_t(PointCode::kRange) &&
-                             !(std::isfinite(k.x[i]) && std::isfinite(k.y[i]) && std::isfinite(k.z[i]));
-        ++histogram[i & 3][invalid ? std::size_t(PointCode::kInvalid) : std::size_t(raw)];
-        continue;
-      }
-      const float u = fast.position(fast_atan2(k.by[i], k.bx[i]));
-      std::uint32_t bin = fast.bin(u);
-      if (bin == AngleBins::kOutside) bin = bins_.bin_from_u(u, k.bx[i], k.by[i]);
-      if (bin == AngleBins::kOutside) {
-        ++histogram[i & 3][std::size_t(PointCode::kFov)];
-        continue;
-      }
-      const auto code = static_cast<PointCode>(raw);
+      const std::int32_t code = k.code[i];
       ++histogram[i & 3][std::size_t(code)];
+      a.x[kept] = k.bx[i];
+      a.y[kept] = k.by[i];
+      a.d2[kept] = k.d2[i];
+      a.code[kept] = code;
+      a.slot[kept] = static_cast<std::int32_t>(i);
+      kept += code >= std::int32_t(PointCode::kObstacle) ? 1 : 0;
+    }
+    a.run(bins_.fast_path());
+    std::uint32_t left_fov[kPointCodes] = {};
+    for (std::size_t j = 0; j < kept; ++j) {
+      std::uint32_t bin = static_cast<std::uint32_t>(a.bin[j]);
+      if (a.bin[j] < 0) {
+        bin = bins_.bin_from_u(a.u[j], a.x[j], a.y[j]);
+        if (bin == AngleBins::kOutside) {
+          ++left_fov[std::size_t(a.code[j])];  // counted as kept above: moved to kFov below
+          continue;
+        }
+      }
+      const auto code = static_cast<PointCode>(a.code[j]);
+      const auto i = static_cast<std::size_t>(a.slot[j]);
       if (code == PointCode::kObstacle) {
-        accumulator_.add_obstacle(bin, k.d2[i], static_cast<std::uint32_t>(first + i));
+        accumulator_.add_obstacle(bin, a.d2[j], static_cast<std::uint32_t>(first + i));
       } else if (code == PointCode::kFloor) {
-        accumulator_.add_floor(bin, k.d2[i]);
+        accumulator_.add_floor(bin, a.d2[j]);
       } else {
         const float z = transform_.apply(k.x[i], k.y[i], k.z[i]).z();
-        accumulator_.add_hole(bin, floor_crossing_d2(transform_.translation().z(), z, k.d2[i]));
+        accumulator_.add_hole(bin, floor_crossing_d2(transform_.translation().z(), z, a.d2[j]));
       }
     }
-    for (const auto& h : histogram)
-      for (int c = 0; c < kPointCodes; ++c) counts_[std::size_t(c)] += h[c];
+    for (std::size_t c = 0; c < std::size_t(kPointCodes); ++c) {
+      const std::uint64_t n = std::uint64_t(histogram[0][c]) + histogram[1][c] + histogram[2][c] + histogram[3][c];
+      counts_[c] += n - left_fov[c];
+      counts_[std::size_t(PointCode::kFov)] += left_fov[c];
+    }
   }
 
   template <class Cloud>
@@ -212,6 +225,7 @@ class Filter {
   // Heap-allocated once: three kilobyte-sized blocks are too big for some
   // robots' thread stacks and keep the Filter itself small and movable.
   std::unique_ptr<ChunkKernel> kernel_ = std::make_unique<ChunkKernel>();
+  std::unique_ptr<AngleKernel> angles_ = std::make_unique<AngleKernel>();
   ChunkKernel::Setup setup_{};
   std::array<std::uint64_t, kPointCodes> counts_{};
   FrameStats stats_;
