@@ -156,7 +156,9 @@ class DepthImageFilter {
         const float planar = d * horizontal_in[i];
         const float dist2 = planar * planar;
         const float height = d * vertical_in[i] + tz;
-        const std::int32_t valid = mask(std::isgreaterequal(d, depth_min) & std::islessequal(d, depth_max));
+        // Zero is "no return" whatever the minimum depth (0 is allowed there).
+        const std::int32_t valid =
+            mask(std::isgreater(d, 0.0f) & std::isgreaterequal(d, depth_min) & std::islessequal(d, depth_max));
         const std::int32_t in_range =
             mask(std::isgreaterequal(dist2, range_min2) & std::islessequal(dist2, range_max2));
         const std::int32_t obstacle =

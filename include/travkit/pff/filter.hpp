@@ -56,9 +56,10 @@ class Filter {
   }
 
   /// The same, levelled first: `gravity_in_sensor` is the accelerometer's
-  /// specific force at rest in the sensor frame (pointing up, any unit), so
-  /// roll and pitch come from the IMU, yaw and translation from T_base_sensor.
-  /// \throw travkit::Error for a zero or non-finite gravity vector.
+  /// specific force at rest in the sensor frame (pointing up, any unit).
+  /// Tilt comes from the IMU; heading and position from T_base_sensor (see
+  /// PointTransform::levelled). \throw travkit::Error for a zero or
+  /// non-finite gravity vector.
   template <class Cloud>
   const LaserScan& process(const Cloud& cloud, double stamp, const Eigen::Vector3f& gravity_in_sensor) {
     transform_ = PointTransform::levelled(params_.T_base_sensor, gravity_in_sensor);

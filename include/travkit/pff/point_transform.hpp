@@ -2,7 +2,7 @@
 #include <Eigen/Core>
 
 #include "travkit/core/pose.hpp"
-#include "travkit/sensors/tilt.hpp"
+#include "travkit/core/error.hpp"
 
 namespace travkit::pff {
 
@@ -24,14 +24,31 @@ class PointTransform {
     return t;
   }
 
-  /// Roll and pitch from an IMU's gravity reading in the sensor frame, yaw
-  /// and position from the mounting pose: R = Rz(yaw_mount) * R_level_sensor.
-  /// \throw travkit::Error for a zero or non-finite gravity vector.
+  /// Levelled by an accelerometer's specific force at rest in the sensor
+  /// frame (it points up; any unit): the rotation is the one that takes that
+  /// "up" to +z and keeps the heading of the sensor axis the mount sends
+  /// forward (base +x). Yaw is unobservable from gravity, so the mount
+  /// supplies it. For an x-forward sensor this is R = Rz(yaw_mount) Ry(pitch)
+  /// Rx(roll); for a camera's optical frame the kept axis is the optical
+  /// axis, so a camera rolled and pitched about its own axes still looks
+  /// where it looks. Position comes from the mount.
+  /// \throw travkit::Error for a zero or non-finite gravity vector, or one
+  /// along the sensor's forward axis (tilted 90 degrees: no heading left).
   static PointTransform levelled(const Pose3f& T_base_sensor, const Eigen::Vector3f& gravity_in_sensor) {
-    const float yaw = roll_pitch_yaw(T_base_sensor.linear()).z();
+    if (!gravity_in_sensor.allFinite() || !(gravity_in_sensor.squaredNorm() > 0.0f)) {
+      detail::throw_error("PointTransform::levelled: gravity = (", gravity_in_sensor.x(), ", ", gravity_in_sensor.y(),
+                          ", ", gravity_in_sensor.z(), ") must be finite and non-zero");
+    }
+    const Eigen::Vector3f up = gravity_in_sensor.normalized();
+    const Eigen::Vector3f forward = T_base_sensor.linear().transpose() * Eigen::Vector3f::UnitX();
+    const Eigen::Vector3f level_forward = forward - forward.dot(up) * up;
+    if (!(level_forward.squaredNorm() > 1e-8f)) {
+      detail::throw_error("PointTransform::levelled: gravity is along the sensor's forward axis (tilted 90 deg)");
+    }
     PointTransform t = from(T_base_sensor);
-    t.rotation_ = Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()).toRotationMatrix() *
-                  sensors::level_rotation_from_gravity(gravity_in_sensor);
+    t.rotation_.row(0) = level_forward.normalized().transpose();
+    t.rotation_.row(2) = up.transpose();
+    t.rotation_.row(1) = up.cross(t.rotation_.row(0).transpose()).transpose();
     return t;
   }
 
