@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli.hpp"
 #include "png_writer.hpp"
 #include "travkit/io/pcd.hpp"
 #include "travkit/pff/pff.hpp"
@@ -77,10 +78,10 @@ arguments, invalid parameters or an unreadable or malformed input file.
 
 // ---------------------------------------------------------------- arguments
 
-/// A bad command line; main prints it as one line and exits with 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using travkit_examples::ends_with;
+using travkit_examples::parse_float;
+using travkit_examples::parse_list;
+using travkit_examples::UsageError;
 
 enum class Format { kAuto, kPcd, kKitti };
 
@@ -105,31 +106,6 @@ struct Options {
   bool summary = false;
   bool help = false;
 };
-
-float parse_float(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const float value = std::strtof(text.c_str(), &end);
-  // strtof accepts "inf" and "nan"; no parameter here means either.
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) {
-    throw UsageError(flag + ": '" + text + "' is not a finite number");
-  }
-  return value;
-}
-
-std::vector<float> parse_list(const std::string& flag, const std::string& text, std::size_t count) {
-  std::vector<float> values;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    values.push_back(parse_float(flag, text.substr(start, comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (values.size() != count) {
-    throw UsageError(flag + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
-  }
-  return values;
-}
 
 int parse_runs(const std::string& text) {
   const float runs = parse_float("--runs", text);
@@ -216,29 +192,9 @@ void apply_value(Options& o, const std::string& flag, const std::string& v) {
 /// \throw UsageError for an unknown flag, a missing or malformed value, or no --input.
 Options parse_args(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg.rfind("-", 0) != 0) throw UsageError("unexpected argument '" + arg + "' (see --help)");
-    // --flag=value is accepted as well as --flag value.
-    const std::size_t equals = arg.find('=');
-    const std::string flag = arg.substr(0, equals);
-    if (apply_switch(o, flag)) {
-      if (equals != std::string::npos) throw UsageError(flag + " takes no value");
-      continue;
-    }
-    if (!takes_value(flag)) {
-      throw UsageError("unknown option '" + flag + "' (see --help)");
-    }
-    std::string value;
-    if (equals != std::string::npos) {
-      value = arg.substr(equals + 1);
-    } else if (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) {
-      value = argv[++i];
-    } else {
-      throw UsageError("missing value for " + flag);
-    }
-    apply_value(o, flag, value);
-  }
+  travkit_examples::parse_flags(
+      argc, argv, [&](const std::string& flag) { return apply_switch(o, flag); }, takes_value,
+      [&](const std::string& flag, const std::string& value) { apply_value(o, flag, value); });
   if (!o.help && o.input.empty()) throw UsageError("--input FILE is required (see --help)");
   return o;
 }
@@ -255,10 +211,6 @@ struct LoadedCloud {
   travkit::io::PcdCloud pcd;  // kept alive: the view points into it
   std::vector<KittiPoint> kitti;
 };
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 std::string base_name(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');

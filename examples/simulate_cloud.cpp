@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "png_writer.hpp"
 #include "travkit/io/pcd_write.hpp"
 #include "travkit/sim/sim.hpp"
@@ -53,9 +54,8 @@ robot's frame at its start (x forward, 1 cm a pixel), like pff_scan's.
 Exit status: 0 on success, 1 when a file cannot be written, 2 for bad arguments.
 )";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using travkit_examples::ends_with;
+using travkit_examples::UsageError;
 
 struct Options {
   std::string scene;
@@ -69,11 +69,8 @@ struct Options {
 };
 
 float parse_height(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const float value = std::strtof(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !(value > 0.0f && value < 10.0f)) {
-    throw UsageError(flag + ": '" + text + "' must be a number in (0, 10)");
-  }
+  const float value = travkit_examples::parse_float(flag, text);
+  if (!(value > 0.0f && value < 10.0f)) throw UsageError(flag + ": '" + text + "' must be a number in (0, 10)");
   return value;
 }
 
@@ -125,25 +122,14 @@ void apply_value(Options& o, const std::string& flag, const std::string& v) {
 /// \throw UsageError for an unknown flag, a missing or malformed value, or nothing to do.
 Options parse_args(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      o.help = true;
-      continue;
-    }
-    if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + arg + "' (see --help)");
-    const std::size_t equals = arg.find('=');
-    const std::string flag = arg.substr(0, equals);
-    std::string value;
-    if (equals != std::string::npos) {
-      value = arg.substr(equals + 1);
-    } else if (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) {
-      value = argv[++i];
-    } else {
-      throw UsageError("missing value for " + flag);
-    }
-    apply_value(o, flag, value);
-  }
+  const auto is_help = [&](const std::string& flag) {
+    if (flag != "--help" && flag != "-h") return false;
+    o.help = true;
+    return true;
+  };
+  travkit_examples::parse_flags(
+      argc, argv, is_help, [](const std::string& flag) { return flag.rfind("--", 0) == 0; },
+      [&](const std::string& flag, const std::string& value) { apply_value(o, flag, value); });
   if (o.help) return o;
   if (o.scene.empty()) throw UsageError("--scene NAME is required (see --help)");
   if (o.out.empty() && o.lidar2d_png.empty()) throw UsageError("nothing to do: give --out and/or --lidar2d-png");
@@ -158,9 +144,6 @@ travkit::sim::SceneWithInfo make_scene(const std::string& name) {
   throw UsageError("--scene: '" + name + "' must be fig6_static, office, stairs or sales_floor");
 }
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 // ---------------------------------------------------------------- the cloud
 

@@ -7,25 +7,12 @@
 #include "travkit/core/multiversion.hpp"
 #include "travkit/pff/angle_bins.hpp"
 #include "travkit/pff/fast_atan2.hpp"
+#include "travkit/pff/frame_stats.hpp"
 #include "travkit/pff/params.hpp"
 #include "travkit/pff/point_transform.hpp"
 
 namespace travkit::pff {
 
-/// What stage 1 decided for one point; each dropped point is counted once,
-/// by the first test it fails: invalid, range, height, then (in the caller,
-/// which computes the angle) field of view.
-enum class PointCode : std::uint8_t {
-  kInvalid = 0,   ///< non-finite coordinate
-  kRange = 1,     ///< horizontal distance outside [range_min, range_max] (also finite points whose distance overflows)
-  kHeight = 2,    ///< above h_r or in the ground-clearance band
-  kFov = 3,       ///< outside [-theta/2, theta/2]
-  kFloorOnly = 4, ///< floor, counted but not needed (holes off)
-  kObstacle = 5,
-  kFloor = 6,
-  kHole = 7,
-};
-inline constexpr int kPointCodes = 8;
 
 /// Stage 1 of PFF over a block of points in structure-of-arrays form: the
 /// fused sensor-to-scan transform, the vertical bands and the range test,

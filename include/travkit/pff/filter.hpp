@@ -132,19 +132,7 @@ class Filter {
     });
     if (filled > 0) accumulate_block(first, filled);
 
-    stats_.dropped_invalid = counts_[int(PointCode::kInvalid)];
-    stats_.dropped_range = counts_[int(PointCode::kRange)];
-    stats_.dropped_height = counts_[int(PointCode::kHeight)];
-    stats_.dropped_fov = counts_[int(PointCode::kFov)];
-    stats_.floor_points = counts_[int(PointCode::kFloor)] + counts_[int(PointCode::kFloorOnly)];
-    stats_.obstacle_points = counts_[int(PointCode::kObstacle)];
-    stats_.hole_points = counts_[int(PointCode::kHole)];
-    if (params_.detect_holes) {
-      const auto [hole_bins, wall_bins] = accumulator_.place_walls(params_);
-      stats_.hole_bins = hole_bins;
-      stats_.wall_bins = wall_bins;
-    }
-    stats_.filled_bins = write_laser_scan(bins_, accumulator_, params_, stamp, scan_);
+    finish_frame(counts_, accumulator_, bins_, params_, stamp, stats_, scan_);
     write_intensities(cloud);
     return scan_;
   }

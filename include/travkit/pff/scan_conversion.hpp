@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "travkit/core/laser_scan.hpp"
 #include "travkit/pff/angle_bins.hpp"
 #include "travkit/pff/bin_accumulator.hpp"
+#include "travkit/pff/frame_stats.hpp"
 #include "travkit/pff/params.hpp"
 
 namespace travkit::pff {
@@ -43,6 +45,27 @@ inline std::uint32_t write_laser_scan(const AngleBins& bins, const BinAccumulato
     filled += hit ? 1u : 0u;
   }
   return filled;
+}
+
+/// The end of every frame, whatever its input: the statistics from the
+/// per-code point counts, the virtual walls (stage 2's last step) and the
+/// scan (stage 3).
+inline void finish_frame(const std::array<std::uint64_t, kPointCodes>& counts, BinAccumulator& accumulator,
+                         const AngleBins& bins, const PffParams& params, double stamp, FrameStats& stats,
+                         LaserScan& scan) {
+  stats.dropped_invalid = counts[std::size_t(PointCode::kInvalid)];
+  stats.dropped_range = counts[std::size_t(PointCode::kRange)];
+  stats.dropped_height = counts[std::size_t(PointCode::kHeight)];
+  stats.dropped_fov = counts[std::size_t(PointCode::kFov)];
+  stats.floor_points = counts[std::size_t(PointCode::kFloor)] + counts[std::size_t(PointCode::kFloorOnly)];
+  stats.obstacle_points = counts[std::size_t(PointCode::kObstacle)];
+  stats.hole_points = counts[std::size_t(PointCode::kHole)];
+  if (params.detect_holes) {
+    const auto [hole_bins, wall_bins] = accumulator.place_walls(params);
+    stats.hole_bins = hole_bins;
+    stats.wall_bins = wall_bins;
+  }
+  stats.filled_bins = write_laser_scan(bins, accumulator, params, stamp, scan);
 }
 
 /// The paper's ScanVector: ceil(360 / R) ranges indexed from 0 deg

@@ -1,0 +1,78 @@
+#pragma once
+// The command-line handling every example shares: --flag value and
+// --flag=value, switches, numbers checked to the last character, and one
+// error type that main turns into a one-line message and exit code 2.
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace travkit_examples {
+
+/// A bad command line; main prints it as one line and exits with 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A finite number, the whole of `text`. \throw UsageError naming `flag`.
+inline float parse_float(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const float value = std::strtof(text.c_str(), &end);
+  // strtof accepts "inf" and "nan"; no option here means either.
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) {
+    throw UsageError(flag + ": '" + text + "' is not a finite number");
+  }
+  return value;
+}
+
+/// Exactly `count` comma-separated finite numbers. \throw UsageError naming `flag`.
+inline std::vector<float> parse_list(const std::string& flag, const std::string& text, std::size_t count) {
+  std::vector<float> values;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    values.push_back(parse_float(flag, text.substr(start, comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (values.size() != count) {
+    throw UsageError(flag + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+  }
+  return values;
+}
+
+inline bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// Walks argv: `on_switch(flag)` returns true for a flag that takes no
+/// value; otherwise `takes_value(flag)` must hold and `on_value(flag,
+/// value)` gets the value, from `--flag=value` or the next argument.
+/// \throw UsageError for a positional argument, an unknown flag, a value
+/// given to a switch, or a missing value.
+template <class OnSwitch, class TakesValue, class OnValue>
+void parse_flags(int argc, char** argv, OnSwitch&& on_switch, TakesValue&& takes_value, OnValue&& on_value) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("-", 0) != 0) throw UsageError("unexpected argument '" + arg + "' (see --help)");
+    const std::size_t equals = arg.find('=');
+    const std::string flag = arg.substr(0, equals);
+    if (on_switch(flag)) {
+      if (equals != std::string::npos) throw UsageError(flag + " takes no value");
+      continue;
+    }
+    if (!takes_value(flag)) throw UsageError("unknown option '" + flag + "' (see --help)");
+    std::string value;
+    if (equals != std::string::npos) {
+      value = arg.substr(equals + 1);
+    } else if (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) {
+      value = argv[++i];
+    } else {
+      throw UsageError("missing value for " + flag);
+    }
+    on_value(flag, value);
+  }
+}
+
+}  // namespace travkit_examples
