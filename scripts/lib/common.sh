@@ -3,7 +3,7 @@
 
 # Everything the tests, benchmarks, examples and optional adapters need.
 TRAVKIT_DEBIAN_PACKAGES=(
-  cmake g++ make pkg-config
+  cmake gcc g++ make pkg-config   # gcc: the C compiler PCL's CMake config needs
   libeigen3-dev           # core (required)
   catch2                  # tests (Catch2 v2.13)
   libbenchmark-dev        # benchmarks
