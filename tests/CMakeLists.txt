@@ -22,7 +22,8 @@ file(GLOB_RECURSE TRAVKIT_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/viz/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/pff/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/pff/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.cpp)
 
 add_executable(travkit_tests ${TRAVKIT_TEST_SOURCES} test_all_headers.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)

@@ -4,6 +4,7 @@
 #include "travkit/version.hpp"
 #include "travkit/core/core.hpp"
 #include "travkit/io/io.hpp"
+#include "travkit/mapping/mapping.hpp"
 #include "travkit/pff/pff.hpp"
 #include "travkit/sensors/sensors.hpp"
 #include "travkit/sim/sim.hpp"

@@ -31,3 +31,11 @@ TEST_CASE("LaserScan classifies REP-117 ranges", "[core][scan]") {
   CHECK_FALSE(scan.is_hit(0.05f));
   CHECK_FALSE(scan.is_hit(10.5f));
 }
+
+TEST_CASE("LaserScan::beam_index is safe for a NaN angle_min copied from a message", "[core][scan]") {
+  travkit::LaserScan scan;
+  scan.angle_min = std::numeric_limits<float>::quiet_NaN();
+  scan.angle_increment = 0.1f;
+  scan.ranges.assign(10, 1.0f);
+  CHECK_FALSE(scan.beam_index(0.0f).has_value());
+}

@@ -83,6 +83,8 @@ TEST_CASE("PCD ascii: malformed values throw", "[io][pcd]") {
                       Contains("point 0, field 'z': cannot read 'abc' as TYPE F SIZE 4"));
   REQUIRE_THROWS_WITH(parse(xyz_header(1, "ascii") + "1 2 3 4\n"), Contains("more values than"));
   REQUIRE_THROWS_WITH(parse(xyz_header(1, "ascii") + "1 2 1e39\n"), Contains("cannot read '1e39'"));
+  REQUIRE_THROWS_WITH(parse(xyz_header(1, "ascii") + "1 2 +-5\n"), Contains("cannot read '+-5'"));
+  REQUIRE_THROWS_WITH(parse(xyz_header(1, "ascii") + "1 2 +-inf\n"), Contains("cannot read '+-inf'"));
   // PCL writes packed colours of F4 rgb fields as subnormal floats: they must parse.
   const PcdCloud rgb_like = parse(xyz_header(1, "ascii") + "0 0 4.59177e-41\n");
   REQUIRE(rgb_like.view().position(0).z() > 0.0f);

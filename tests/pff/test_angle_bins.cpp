@@ -59,7 +59,8 @@ TEST_CASE("AngleBins edges: +-theta/2 inside, beyond outside, +-pi in bin 0", "[
 TEST_CASE("AngleBins fast binning equals the exact double-precision binning", "[pff][bins]") {
   std::mt19937 rng(11);
   for (const auto& [fov, res] : std::vector<std::pair<float, float>>{
-           {360.0f, 0.4f}, {180.0f, 0.4f}, {60.0f, 0.4f}, {360.0f, 0.7f}, {100.0f, 0.3f}, {360.0f, 0.01f}, {270.0f, 1.0f}}) {
+           {360.0f, 0.4f}, {180.0f, 0.4f}, {60.0f, 0.4f}, {360.0f, 0.7f}, {100.0f, 0.3f}, {360.0f, 0.01f}, {270.0f, 1.0f},
+           {360.0f, 0.0014f}, {180.0f, 0.0014f}}) {
     const AngleBins bins(fov, res);
     INFO("fov " << fov << " res " << res);
     std::uniform_real_distribution<float> coordinate(-20.0f, 20.0f);
@@ -100,4 +101,5 @@ TEST_CASE("AngleBins rejects invalid layouts", "[pff][bins]") {
   CHECK_THROWS_WITH(AngleBins(400.0f, 0.4f), Contains("fov_deg = 400"));
   CHECK_THROWS_WITH(AngleBins(360.0f, 0.0f), Contains("resolution_deg = 0 must be in (0, fov_deg]"));
   CHECK_THROWS_WITH(AngleBins(60.0f, 90.0f), Contains("resolution_deg = 90"));
+  CHECK_THROWS_WITH(AngleBins(360.0f, 1e-30f), Contains("gives more than 262144 bins"));
 }

@@ -44,7 +44,11 @@ TEST_CASE("PffParams::validate names the field and its range", "[pff][params]") 
   p.resolution_deg = -1.0f;
   fails_with("resolution_deg = -1");
   p.resolution_deg = 1e-6f;
-  fails_with("gives more than 1048576 bins");
+  fails_with("gives more than 262144 bins");
+  p.resolution_deg = 0.0013f;  // just under 360 / 2^18: bins narrower than the angle's error margin
+  fails_with("gives more than 262144 bins");
+  p.resolution_deg = 0.0014f;
+  REQUIRE_NOTHROW(p.validate());
   p.range_min_m = 0.0f;
   fails_with("must satisfy 0 < range_min_m < range_max_m < inf");
   p.range_max_m = 0.01f;

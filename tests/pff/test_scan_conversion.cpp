@@ -76,3 +76,11 @@ TEST_CASE("a PointCloud2View gives the same scan and can fill intensities", "[pf
   Filter missing(p);
   CHECK_THROWS_WITH(missing.process(view), Catch::Contains("no field named 'reflectivity'"));
 }
+
+TEST_CASE("to_scan_vector rejects resolutions that give no or too many indices", "[pff][conversion]") {
+  const travkit::LaserScan scan;
+  CHECK_THROWS_WITH(travkit::pff::to_scan_vector(scan, 0.0f), Catch::Contains("resolution_deg = 0 must be in"));
+  CHECK_THROWS_AS(travkit::pff::to_scan_vector(scan, -1.0f), travkit::Error);
+  CHECK_THROWS_AS(travkit::pff::to_scan_vector(scan, 1e-9f), travkit::Error);
+  CHECK(travkit::pff::to_scan_vector(scan, 0.4f).size() == 900);
+}

@@ -42,7 +42,7 @@ struct LaserScan {
     if (ranges.empty() || !(angle_increment > 0.0f) || !std::isfinite(angle_rad)) return std::nullopt;
     const double k =
         std::floor((double(angle_rad) - double(angle_min)) / double(angle_increment) + 0.5);
-    if (k < 0.0 || k >= double(ranges.size())) return std::nullopt;
+    if (!(k >= 0.0 && k < double(ranges.size()))) return std::nullopt;  // also NaN angle_min
     return static_cast<std::size_t>(k);
   }
 };

@@ -106,6 +106,9 @@ class PointCloud2View {
     validate(layout, data, size_bytes);
   }
 
+  /// A view keeps a pointer to the layout's fields: a temporary layout would dangle.
+  PointCloud2View(PointCloud2Layout&&, const std::uint8_t*, std::size_t) = delete;
+
   std::size_t size() const noexcept { return std::size_t(width_) * height_; }
   bool empty() const noexcept { return size() == 0; }
   std::uint32_t width() const noexcept { return width_; }
@@ -243,7 +246,6 @@ class PointCloud2View {
       throw_error("PointCloud2View: row_step * height = ", needed, " bytes but the buffer holds ", size_bytes);
     }
     if (data == nullptr && size() > 0) throw_error("PointCloud2View: data is null for a non-empty cloud");
-    if (size() > 0 && width_ == 0) throw_error("PointCloud2View: width is 0");
   }
 
   const std::uint8_t* data_;

@@ -34,6 +34,10 @@ namespace travkit::pff {
 class AngleBins {
  public:
   static constexpr std::uint32_t kOutside = 0xFFFFFFFFu;
+  /// Most bins a layout may have (R >= 360 / 2^18 = 0.00137 deg). Finer bins
+  /// would be narrower than the fast angle's error margin, and the exact
+  /// edge rule only corrects by one bin.
+  static constexpr std::uint32_t kMaxBins = 1u << 18;
 
   /// \throw travkit::Error unless 0 < fov_deg <= 360 and 0 < resolution_deg <= fov_deg.
   AngleBins(float fov_deg, float resolution_deg) {
@@ -41,6 +45,9 @@ class AngleBins {
       detail::throw_error("AngleBins: fov_deg = ", fov_deg, " must be in (0, 360]");
     if (!(resolution_deg > 0.0f && resolution_deg <= fov_deg))
       detail::throw_error("AngleBins: resolution_deg = ", resolution_deg, " must be in (0, fov_deg]");
+    if (double(fov_deg) / double(resolution_deg) > double(kMaxBins) - 1.0)
+      detail::throw_error("AngleBins: resolution_deg = ", resolution_deg, " gives more than ", kMaxBins,
+                          " bins; it must be >= ", 360.0 / double(kMaxBins - 1));
     full_circle_ = fov_deg >= 360.0f;
     increment_ = deg_to_rad(double(resolution_deg));
     half_fov_ = deg_to_rad(double(fov_deg)) / 2;

@@ -60,6 +60,8 @@ class DepthImageFilter {
   template <class Depth>
   const LaserScan& process(const Depth* depth, std::size_t width, std::size_t height, double stamp,
                            const Eigen::Vector3f& gravity_in_sensor) {
+    static_assert(std::is_same_v<Depth, std::uint16_t> || std::is_same_v<Depth, float>,
+                  "DepthImageFilter: depth pixels are std::uint16_t (scaled by depth_scale) or float metres");
     use_transform(PointTransform::levelled(params_.T_base_sensor, gravity_in_sensor));
     const float scale = std::is_floating_point_v<Depth> ? 1.0f : rays_.intrinsics().depth_scale;
     return run(depth, width, height, stamp, scale);

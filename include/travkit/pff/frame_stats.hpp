@@ -24,7 +24,7 @@ inline constexpr int kPointCodes = 8;
 /// view; the rest are floor, obstacle or hole points.
 struct FrameStats {
   std::uint64_t input_points = 0;
-  std::uint64_t dropped_invalid = 0;  ///< NaN or inf coordinate (or zero depth in a depth image)
+  std::uint64_t dropped_invalid = 0;  ///< NaN or inf coordinate; in a depth image, a depth that is 0, NaN or outside the intrinsics' range
   std::uint64_t dropped_range = 0;    ///< horizontal distance outside [range_min_m, range_max_m]
   std::uint64_t dropped_height = 0;   ///< above h_r, or in the ground-clearance band
   std::uint64_t dropped_fov = 0;      ///< angle outside [-theta/2, theta/2]

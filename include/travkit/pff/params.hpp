@@ -91,9 +91,9 @@ struct PffParams {
       throw_error("PffParams: fov_deg = ", fov_deg, " must be in (0, 360]");
     if (!(resolution_deg > 0.0f && resolution_deg <= fov_deg))
       throw_error("PffParams: resolution_deg = ", resolution_deg, " must be in (0, fov_deg = ", fov_deg, "]");
-    if (360.0f / resolution_deg > float(kMaxBins))
+    if (double(fov_deg) / double(resolution_deg) > double(kMaxBins) - 1.0)
       throw_error("PffParams: resolution_deg = ", resolution_deg, " gives more than ", kMaxBins,
-                  " bins; it must be >= ", 360.0f / float(kMaxBins));
+                  " bins; it must be >= ", 360.0 / double(kMaxBins - 1));
     if (!(range_min_m > 0.0f && range_min_m < range_max_m) || !finite(range_max_m))
       throw_error("PffParams: range_min_m = ", range_min_m, " and range_max_m = ", range_max_m,
                   " must satisfy 0 < range_min_m < range_max_m < inf");
@@ -114,9 +114,10 @@ struct PffParams {
     return resolution_deg < sensor_resolution_deg ? SensorCheck::kFinerThanSensor : SensorCheck::kOk;
   }
 
-  /// Upper bound on 360 / resolution_deg, so a typo (1e-9 deg) cannot ask for
-  /// gigabytes of bins.
-  static constexpr std::uint32_t kMaxBins = 1u << 20;
+  /// Upper bound on theta / resolution_deg (AngleBins::kMaxBins, 2^18): a
+  /// typo (1e-9 deg) cannot ask for gigabytes of bins, and every bin stays
+  /// wider than the fast angle's error margin.
+  static constexpr std::uint32_t kMaxBins = 1u << 18;
 };
 
 }  // namespace travkit::pff

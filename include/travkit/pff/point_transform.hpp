@@ -28,10 +28,11 @@ class PointTransform {
   /// frame (it points up; any unit): the rotation is the one that takes that
   /// "up" to +z and keeps the heading of the sensor axis the mount sends
   /// forward (base +x). Yaw is unobservable from gravity, so the mount
-  /// supplies it. For an x-forward sensor this is R = Rz(yaw_mount) Ry(pitch)
-  /// Rx(roll); for a camera's optical frame the kept axis is the optical
-  /// axis, so a camera rolled and pitched about its own axes still looks
-  /// where it looks. Position comes from the mount.
+  /// supplies it. For an x-forward sensor mounted with no yaw this is
+  /// R = Ry(pitch) Rx(roll) of the accelerometer's roll and pitch; for a
+  /// camera's optical frame the kept axis is the optical axis, so a camera
+  /// rolled and pitched about its own axes still looks where it looks.
+  /// Position comes from the mount.
   /// \throw travkit::Error for a zero or non-finite gravity vector, or one
   /// along the sensor's forward axis (tilted 90 degrees: no heading left).
   static PointTransform levelled(const Pose3f& T_base_sensor, const Eigen::Vector3f& gravity_in_sensor) {

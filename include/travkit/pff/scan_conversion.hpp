@@ -74,7 +74,12 @@ inline void finish_frame(const std::array<std::uint64_t, kPointCodes>& counts, B
 /// angle; when theta/2 is a multiple of R (every configuration of the
 /// paper) that is a one-to-one re-indexing, otherwise two beams may share an
 /// index and the nearer range is kept.
+/// \throw travkit::Error unless resolution_deg gives between 1 and AngleBins::kMaxBins indices.
 [[nodiscard]] inline std::vector<float> to_scan_vector(const LaserScan& scan, float resolution_deg) {
+  if (!(resolution_deg > 0.0f && resolution_deg <= 360.0f) || 360.0 / double(resolution_deg) > AngleBins::kMaxBins) {
+    detail::throw_error("to_scan_vector: resolution_deg = ", resolution_deg, " must be in [", 360.0 / AngleBins::kMaxBins,
+                        ", 360]");
+  }
   const double increment = deg_to_rad(double(resolution_deg));
   const auto count = static_cast<std::size_t>(std::ceil(360.0 / double(resolution_deg) - 1e-4));
   std::vector<float> vector(count, 0.0f);

@@ -55,8 +55,10 @@ class WordScanner {
 /// of T's range and trailing characters.
 template <class T>
 [[nodiscard]] std::optional<T> parse_number(std::string_view word) noexcept {
-  if (!word.empty() && word.front() == '+') word.remove_prefix(1);
-  if (word.empty() || word.front() == '+') return std::nullopt;
+  const bool had_plus = !word.empty() && word.front() == '+';
+  if (had_plus) word.remove_prefix(1);
+  // One sign only: "+-5" and "++5" are malformed.
+  if (word.empty() || word.front() == '+' || (had_plus && word.front() == '-')) return std::nullopt;
   T value{};
   const char* const end = word.data() + word.size();
   std::from_chars_result result{};

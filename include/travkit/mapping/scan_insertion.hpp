@@ -1,0 +1,174 @@
+#pragma once
+// Ray casting of a planar laser scan into an OccupancyGrid: exact cell
+// traversal (Amanatides & Woo 1987) and the free / occupied update rules.
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "travkit/core/error.hpp"
+#include "travkit/core/laser_scan.hpp"
+#include "travkit/core/pose.hpp"
+#include "travkit/mapping/occupancy_grid.hpp"
+
+namespace travkit::mapping {
+
+/// Visits, in order from a to b, every cell (i, j) = (floor x, floor y)
+/// holding a point of the segment a-b (grid coordinates [cells]); cells are
+/// half-open [i, i+1) x [j, j+1). At an exact corner crossing this visits
+/// the cell that owns the corner point: none extra when both coordinates go
+/// the same way, and the cell on the side of the increasing coordinate when
+/// they go opposite ways. `visit(i, j)` returns false to stop early.
+/// Precondition: a and b finite and not too far apart for int cells.
+template <class Visit>
+void traverse_cells(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) {
+  int i = static_cast<int>(std::floor(a.x()));
+  int j = static_cast<int>(std::floor(a.y()));
+  const int end_i = static_cast<int>(std::floor(b.x()));
+  const int end_j = static_cast<int>(std::floor(b.y()));
+  const Eigen::Vector2d d = b - a;
+  const int step_i = d.x() > 0.0 ? 1 : -1;
+  const int step_j = d.y() > 0.0 ? 1 : -1;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  // Parameter t in [0, 1] at which the segment reaches the next cell border
+  // on each axis, computed from the border itself each time so that equal
+  // crossings (exact corners) compare equal instead of drifting apart.
+  const auto next_t = [&](int cell, int step, double start, double delta) {
+    if (delta == 0.0) return kNever;
+    const double border = step > 0 ? double(cell) + 1.0 : double(cell);
+    return (border - start) / delta;
+  };
+  while (true) {
+    if (!visit(i, j)) return;
+    if (i == end_i && j == end_j) return;
+    const double t_i = i == end_i ? kNever : next_t(i, step_i, a.x(), d.x());
+    const double t_j = j == end_j ? kNever : next_t(j, step_j, a.y(), d.y());
+    if (t_i < t_j) {
+      i += step_i;
+    } else if (t_j < t_i) {
+      j += step_j;
+    } else if (step_i == step_j) {
+      i += step_i;  // corner owned by the diagonal cell: step both
+      j += step_j;
+    } else if (step_i > 0) {
+      i += step_i;  // the corner point belongs to the cell on the +x side
+    } else {
+      j += step_j;  // ... or on the +y side
+    }
+  }
+}
+
+/// How scans are turned into updates.
+struct InsertionParams {
+  /// [m] beams with no return (+inf, >= range_max) mark free space up to
+  /// min(this, range_max) and never an obstacle; 0 disables clearing.
+  float no_return_clear_m = 3.0f;
+
+  /// \throw travkit::Error unless no_return_clear_m is finite and >= 0.
+  void validate() const {
+    if (!(std::isfinite(no_return_clear_m) && no_return_clear_m >= 0.0f)) {
+      travkit::detail::throw_error("InsertionParams.no_return_clear_m = ", no_return_clear_m,
+                                   " m must be finite and >= 0");
+    }
+  }
+};
+
+/// What one insert_scan call did.
+struct InsertionStats {
+  std::size_t beams_hit = 0;       ///< beams that ended on an obstacle
+  std::size_t beams_cleared = 0;   ///< no-return beams that only cleared
+  std::size_t beams_ignored = 0;   ///< NaN, -inf or below range_min
+  std::size_t beams_outside = 0;   ///< used beams whose ray left the grid (stopped at the border)
+  std::size_t cells_updated = 0;   ///< update_hit + update_miss calls applied
+};
+
+namespace detail {
+
+/// Clips segment a-b to the box [0, w] x [0, h] (Liang-Barsky). Returns false
+/// when nothing is left; t0, t1 are the kept parameter range.
+[[nodiscard]] inline bool clip_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& d, double w, double h,
+                                       double& t0, double& t1) noexcept {
+  t0 = 0.0;
+  t1 = 1.0;
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {a.x(), w - a.x(), a.y(), h - a.y()};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;
+      continue;
+    }
+    const double r = q[k] / p[k];
+    if (p[k] < 0.0) {
+      t0 = std::max(t0, r);
+    } else {
+      t1 = std::min(t1, r);
+    }
+  }
+  return t0 <= t1;
+}
+
+}  // namespace detail
+
+/// Inserts one scan taken at T_map_sensor (sensor pose in the grid's world
+/// frame). Beam k points at angle_min + k * angle_increment. A hit
+/// (finite, range_min <= r < range_max) marks free every cell from the
+/// sensor's to the one before the end cell and marks the end cell occupied.
+/// r >= range_max or +inf is a no-return beam (drivers report range_max for
+/// "no echo"); NaN, -inf and r < range_min are ignored. Rays leaving the grid
+/// stop at its border; a hit outside is not marked. Allocates nothing.
+/// \throw travkit::Error when params are invalid.
+inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, const Pose2& T_map_sensor,
+                                  const InsertionParams& params = {}) {
+  params.validate();
+  InsertionStats stats;
+  const Eigen::Vector2d sensor = grid.world_to_grid(T_map_sensor.x, T_map_sensor.y);
+  const double w = grid.width(), h = grid.height();
+  const double clear_m = std::min(double(params.no_return_clear_m), double(scan.range_max));
+  for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
+    const float r = scan.ranges[k];
+    const bool no_return = r == std::numeric_limits<float>::infinity() || (std::isfinite(r) && r >= scan.range_max);
+    const bool hit = !no_return && std::isfinite(r) && r >= scan.range_min;
+    if (!hit && !no_return) {
+      ++stats.beams_ignored;
+      continue;
+    }
+    if (hit) {
+      ++stats.beams_hit;
+    } else {
+      ++stats.beams_cleared;
+    }
+    const double length = hit ? double(r) : clear_m;
+    if (length <= 0.0) continue;
+    const double angle = double(scan.angle(k)) + T_map_sensor.yaw;
+    const Eigen::Vector2d end = grid.world_to_grid(T_map_sensor.x + length * std::cos(angle),
+                                                   T_map_sensor.y + length * std::sin(angle));
+    const Eigen::Vector2d d = end - sensor;
+    double t0 = 0.0, t1 = 1.0;
+    if (!detail::clip_segment(sensor, d, w, h, t0, t1)) {
+      ++stats.beams_outside;
+      continue;
+    }
+    const bool clipped = t0 > 0.0 || t1 < 1.0;
+    if (clipped) ++stats.beams_outside;
+    const Eigen::Vector2d a = t0 > 0.0 ? Eigen::Vector2d(sensor + t0 * d) : sensor;
+    const Eigen::Vector2d b = t1 < 1.0 ? Eigen::Vector2d(sensor + t1 * d) : end;
+    const int end_i = static_cast<int>(std::floor(end.x()));
+    const int end_j = static_cast<int>(std::floor(end.y()));
+    traverse_cells(a, b, [&](int i, int j) {
+      if (!grid.contains(i, j)) return false;  // the clip's far end lies on the border
+      const bool is_end = i == end_i && j == end_j;
+      if (is_end && hit) {
+        grid.update_hit(i, j);
+      } else {
+        grid.update_miss(i, j);
+      }
+      ++stats.cells_updated;
+      return true;
+    });
+  }
+  return stats;
+}
+
+}  // namespace travkit::mapping
