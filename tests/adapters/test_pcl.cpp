@@ -5,6 +5,8 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
+#include <type_traits>
+
 #include <catch2/catch.hpp>
 
 #include "travkit/io/pcd.hpp"
@@ -36,6 +38,8 @@ TEMPLATE_TEST_CASE("pcl::PointCloud<P> is a travkit cloud for PCL point types", 
 }
 
 TEST_CASE("a PCLPointCloud2 blob reads through PointCloud2View", "[adapters][pcl]") {
+  STATIC_REQUIRE_FALSE(std::is_constructible_v<travkit::PointCloud2View, travkit::PointCloud2Layout&&,
+                                               const std::uint8_t*, std::size_t>);
   const auto cloud = ramp_cloud<pcl::PointXYZI>(5);
   pcl::PCLPointCloud2 blob;
   pcl::toPCLPointCloud2(cloud, blob);
@@ -53,8 +57,8 @@ TEST_CASE("travkit's PCD reader agrees with PCL's on the real recordings", "[ada
     pcl::PCLPointCloud2 blob;
     REQUIRE(pcl::io::loadPCDFile(path, blob) == 0);
     const travkit::io::PcdCloud ours = travkit::io::read_pcd_file(path);
-    const travkit::PointCloud2View theirs_view(travkit::adapters::layout_of(blob), blob.data.data(),
-                                               blob.data.size());
+    const travkit::PointCloud2Layout theirs_layout = travkit::adapters::layout_of(blob);  // the view points into it
+    const travkit::PointCloud2View theirs_view(theirs_layout, blob.data.data(), blob.data.size());
     const travkit::PointCloud2View ours_view = ours.view();
     REQUIRE(ours_view.size() == theirs_view.size());
     REQUIRE(ours_view.width() == theirs_view.width());
