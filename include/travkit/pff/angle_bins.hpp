@@ -145,9 +145,9 @@ class AngleBins {
     [[nodiscard]] std::uint32_t bin(float u) const noexcept {
       const auto k = static_cast<std::int32_t>(u > 0.0f ? u : 0.0f);
       const float frac = u - static_cast<float>(k);
-      // Bitwise &: every test is cheap, and short-circuits would be branches.
-      const bool safe = (frac >= margin) & (frac <= 1.0f - margin) & (k < count) & (u <= wrap) &
-                        (full_circle | ((u >= fov_low) & (u <= fov_high)));
+      // Bitwise & on ints: every test is cheap, and short-circuits would be branches.
+      const int in_fov = int(full_circle) | (int(u >= fov_low) & int(u <= fov_high));
+      const bool safe = (int(frac >= margin) & int(frac <= 1.0f - margin) & int(k < count) & int(u <= wrap) & in_fov) != 0;
       return safe ? static_cast<std::uint32_t>(k) : kOutside;
     }
   };

@@ -68,12 +68,12 @@ struct ChunkKernel {
       const float py = r10 * x[i] + r11 * y[i] + r12 * z[i] + ty;
       const float pz = r20 * x[i] + r21 * y[i] + r22 * z[i] + tz;
       const float dist2 = px * px + py * py;
-      const std::int32_t obstacle = mask(std::isgreaterequal(pz, min_obstacle) & std::islessequal(pz, robot_height));
-      const std::int32_t floor = mask(std::isgreaterequal(pz, floor_low) & std::islessequal(pz, floor_high));
+      const std::int32_t obstacle = mask(std::isgreaterequal(pz, min_obstacle)) & mask(std::islessequal(pz, robot_height));
+      const std::int32_t floor = mask(std::isgreaterequal(pz, floor_low)) & mask(std::islessequal(pz, floor_high));
       const std::int32_t hole = mask(std::isless(pz, floor_low));
-      const std::int32_t in_range = mask(std::isgreaterequal(dist2, range_min2) & std::islessequal(dist2, range_max2));
-      const std::int32_t finite = mask(std::islessequal(std::fabs(x[i]), fmax) & std::islessequal(std::fabs(y[i]), fmax) &
-                                       std::islessequal(std::fabs(z[i]), fmax));
+      const std::int32_t in_range = mask(std::isgreaterequal(dist2, range_min2)) & mask(std::islessequal(dist2, range_max2));
+      const std::int32_t finite = mask(std::islessequal(std::fabs(x[i]), fmax)) & mask(std::islessequal(std::fabs(y[i]), fmax)) &
+                                       mask(std::islessequal(std::fabs(z[i]), fmax));
       std::int32_t c = choose(floor, floor_code, 2);  // 2: the clearance band or above h_r
       c = choose(hole, 7, c);
       c = choose(obstacle, 5, c);  // before floor: at z == floor_tolerance == min_obstacle it is an obstacle
@@ -117,9 +117,9 @@ struct AngleKernel {
       const std::int32_t k =
           static_cast<std::int32_t>(travkit::detail::select_bits(std::isgreater(position, 0.0f), position, 0.0f));
       const float frac = position - static_cast<float>(k);
-      const std::int32_t safe = mask(std::isgreaterequal(frac, margin) & std::islessequal(frac, 1.0f - margin) &
-                                     std::islessequal(position, wrap) & std::isgreaterequal(position, fov_low) &
-                                     std::islessequal(position, fov_high)) &
+      const std::int32_t safe = mask(std::isgreaterequal(frac, margin)) & mask(std::islessequal(frac, 1.0f - margin)) &
+                                     mask(std::islessequal(position, wrap)) & mask(std::isgreaterequal(position, fov_low)) &
+                                     mask(std::islessequal(position, fov_high)) &
                                 mask(k < count);
       u[j] = position;
       bin[j] = (safe & k) | (~safe & -1);

@@ -148,12 +148,12 @@ class DepthImageFilter {
         const float height = d * vertical_in[i] + tz;
         // Zero is "no return" whatever the minimum depth (0 is allowed there).
         const std::int32_t valid =
-            mask(std::isgreater(d, 0.0f) & std::isgreaterequal(d, depth_min) & std::islessequal(d, depth_max));
+            mask(std::isgreater(d, 0.0f)) & mask(std::isgreaterequal(d, depth_min)) & mask(std::islessequal(d, depth_max));
         const std::int32_t in_range =
-            mask(std::isgreaterequal(dist2, range_min2) & std::islessequal(dist2, range_max2));
+            mask(std::isgreaterequal(dist2, range_min2)) & mask(std::islessequal(dist2, range_max2));
         const std::int32_t obstacle =
-            mask(std::isgreaterequal(height, min_obstacle) & std::islessequal(height, robot_height));
-        const std::int32_t floor = mask(std::isgreaterequal(height, floor_low) & std::islessequal(height, floor_high));
+            mask(std::isgreaterequal(height, min_obstacle)) & mask(std::islessequal(height, robot_height));
+        const std::int32_t floor = mask(std::isgreaterequal(height, floor_low)) & mask(std::islessequal(height, floor_high));
         const std::int32_t hole = mask(std::isless(height, floor_low));
         std::int32_t c = choose(floor, floor_code, 2);
         c = choose(hole, 7, c);

@@ -10,7 +10,9 @@ namespace travkit::viz {
 /// An 8-bit RGB colour.
 struct Rgb {
   std::uint8_t r = 0, g = 0, b = 0;
-  friend bool operator==(const Rgb& a, const Rgb& b) noexcept { return a.r == b.r && a.g == b.g && a.b == b.b; }
+  friend bool operator==(const Rgb& lhs, const Rgb& rhs) noexcept {
+    return lhs.r == rhs.r && lhs.g == rhs.g && lhs.b == rhs.b;
+  }
 };
 
 namespace colors {

@@ -1,0 +1,146 @@
+#pragma once
+// Traversable area of an occupancy grid for a round robot (paper 000,
+// Sec. IV-D, Table IV "traversable square meters"): occupied cells are
+// inflated by the robot radius and the free, unblocked cells reachable from
+// the robot's cell are counted.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "travkit/core/error.hpp"
+#include "travkit/mapping/occupancy_grid.hpp"
+
+namespace travkit::mapping {
+
+/// What one traversable-area query found.
+struct TraversableResult {
+  double area_m2 = 0.0;          ///< [m^2] cells * resolution^2
+  std::size_t cells = 0;         ///< reachable free, unblocked cells (robot cell included)
+  bool robot_cell_free = false;  ///< robot inside the grid, its cell free and not blocked by inflation
+};
+
+/// Holds the per-cell buffers and the inflation disc so that repeated
+/// queries on grids of the same (or smaller) size allocate nothing.
+///
+/// Rules:
+/// - Inflation: cell c is blocked when the centre of some occupied cell lies
+///   within robot_radius_m of c's centre (distance <= radius, with a relative
+///   tolerance of 1e-9 so a radius that is an exact multiple of the
+///   resolution includes that ring despite rounding). It is done by stamping
+///   a precomputed disc of integer offsets around every occupied cell:
+///   O(occupied * disc) and exact for centre-to-centre distances, which is
+///   all the rule asks for; a distance transform would only pay off for radii
+///   of many tens of cells. Distances are measured in the grid frame, so the
+///   origin's yaw does not matter. Cells outside the grid are neither
+///   occupied nor traversable: the border itself does not inflate.
+/// - Unknown cells (never observed or between the thresholds) are not
+///   traversable and do not inflate: an unseen cell is not evidence of an
+///   obstacle, but it is no licence to drive either.
+/// - Flood fill is 4-connected: scan insertion leaves thin diagonal walls
+///   whose cells touch only at corners, and an 8-connected fill would leak
+///   through them (with radius 0) and count the room behind the wall.
+/// - A robot outside the grid (or at a non-finite position) or in a cell
+///   that is not free or is blocked gives area 0, cells 0 and
+///   robot_cell_free false; this is a normal answer, not an error.
+class TraversableAreaSolver {
+ public:
+  /// \param robot_xy [m] robot position in the grid's world frame.
+  /// \param robot_radius_m [m] robot radius, finite and >= 0; 0 skips inflation.
+  /// \throw travkit::Error naming robot_radius_m when it is negative or not finite.
+  TraversableResult solve(const OccupancyGrid& grid, const Eigen::Vector2d& robot_xy, double robot_radius_m) {
+    if (!(std::isfinite(robot_radius_m) && robot_radius_m >= 0.0)) {
+      travkit::detail::throw_error("traversable_area: robot_radius_m = ", robot_radius_m,
+                                   " m must be finite and >= 0");
+    }
+    const int w = grid.width(), h = grid.height();
+    const std::size_t n = std::size_t(w) * std::size_t(h);
+    TraversableResult result;
+    const std::optional<Eigen::Vector2i> robot = grid.world_to_cell(robot_xy.x(), robot_xy.y());
+    if (!robot || grid.state(robot->x(), robot->y()) != CellState::kFree) return result;
+
+    // 1 = traversable and not yet reached, 0 = blocked, unknown, occupied or already reached.
+    open_.assign(n, 0);
+    for (int j = 0; j < h; ++j) {
+      for (int i = 0; i < w; ++i) {
+        if (grid.state(i, j) == CellState::kFree) open_[index(i, j, w)] = 1;
+      }
+    }
+    if (robot_radius_m > 0.0) {
+      build_disc(robot_radius_m / grid.resolution());
+      for (int j = 0; j < h; ++j) {
+        for (int i = 0; i < w; ++i) {
+          if (grid.state(i, j) != CellState::kOccupied) continue;
+          for (const Eigen::Vector2i& d : disc_) {
+            const int bi = i + d.x(), bj = j + d.y();
+            if (grid.contains(bi, bj)) open_[index(bi, bj, w)] = 0;
+          }
+        }
+      }
+    }
+    const std::size_t start = index(robot->x(), robot->y(), w);
+    if (open_[start] == 0) return result;
+    result.robot_cell_free = true;
+
+    // Breadth-first fill; the queue never holds more than n cells, and
+    // clear() keeps the capacity so later calls do not allocate.
+    queue_.clear();
+    if (queue_.capacity() < n) queue_.reserve(n);
+    open_[start] = 0;
+    queue_.push_back(start);
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const std::size_t c = queue_[head];
+      const int i = static_cast<int>(c % std::size_t(w)), j = static_cast<int>(c / std::size_t(w));
+      const int ni[4] = {i + 1, i - 1, i, i};
+      const int nj[4] = {j, j, j + 1, j - 1};
+      for (int k = 0; k < 4; ++k) {
+        if (!grid.contains(ni[k], nj[k])) continue;
+        const std::size_t nc = index(ni[k], nj[k], w);
+        if (open_[nc] == 0) continue;
+        open_[nc] = 0;
+        queue_.push_back(nc);
+      }
+    }
+    result.cells = queue_.size();
+    result.area_m2 = double(result.cells) * grid.resolution() * grid.resolution();
+    return result;
+  }
+
+ private:
+  [[nodiscard]] static std::size_t index(int i, int j, int w) noexcept {
+    return std::size_t(j) * std::size_t(w) + std::size_t(i);
+  }
+
+  /// Offsets (di, dj) with di^2 + dj^2 <= radius_cells^2; rebuilt only when
+  /// the radius in cells changes.
+  void build_disc(double radius_cells) {
+    if (radius_cells == disc_radius_cells_) return;
+    disc_radius_cells_ = radius_cells;
+    disc_.clear();
+    const double r2 = radius_cells * radius_cells * (1.0 + 1e-9);
+    const int reach = static_cast<int>(std::floor(radius_cells * (1.0 + 1e-9)));
+    for (int dj = -reach; dj <= reach; ++dj) {
+      for (int di = -reach; di <= reach; ++di) {
+        if (double(di * di + dj * dj) <= r2) disc_.emplace_back(di, dj);
+      }
+    }
+  }
+
+  std::vector<std::uint8_t> open_;
+  std::vector<std::size_t> queue_;
+  std::vector<Eigen::Vector2i> disc_;
+  double disc_radius_cells_ = -1.0;
+};
+
+/// Convenience wrapper: one query with fresh buffers (allocates). Use a
+/// TraversableAreaSolver for repeated queries. Same rules and errors.
+[[nodiscard]] inline TraversableResult traversable_area(const OccupancyGrid& grid, const Eigen::Vector2d& robot_xy,
+                                                        double robot_radius_m) {
+  TraversableAreaSolver solver;
+  return solver.solve(grid, robot_xy, robot_radius_m);
+}
+
+}  // namespace travkit::mapping
