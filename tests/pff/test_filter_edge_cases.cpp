@@ -114,3 +114,15 @@ TEST_CASE("the no-return policy fills empty beams", "[pff][edge]") {
   Filter nan(p);
   CHECK(std::isnan(nan.process(one).ranges[0]));
 }
+
+TEST_CASE("classify() and process() agree on what is invalid", "[pff][edge]") {
+  Filter filter(PffParams::with_sensor_height(0.4f));
+  const auto huge = filter.classify(3e38f, 3e38f, 0.0f);  // finite, its distance overflows
+  CHECK(huge.band != travkit::pff::Band::kInvalid);
+  CHECK_FALSE(huge.in_range);
+  CHECK(filter.classify(kNaN, 0.0f, 0.0f).band == travkit::pff::Band::kInvalid);
+  const std::vector<Eigen::Vector3f> cloud = {{3e38f, 3e38f, 0.0f}, {kNaN, 0.0f, 0.0f}};
+  filter.process(cloud);
+  CHECK(filter.stats().dropped_range == 1);
+  CHECK(filter.stats().dropped_invalid == 1);
+}

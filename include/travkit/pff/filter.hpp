@@ -90,7 +90,10 @@ class Filter {
     const Eigen::Vector3f p = transform_.apply(x, y, z);
     const float d2 = p.x() * p.x() + p.y() * p.y();
     const bool in_range = d2 >= range_min_d2() && d2 <= range_max_d2();
-    const Band band = p.allFinite() ? bands_.classify(p.z()) : Band::kInvalid;
+    // Invalid means a non-finite input coordinate, as process() counts it: a
+    // finite point whose transform overflows is far (out of range), not invalid.
+    const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+    const Band band = finite ? bands_.classify(p.z()) : Band::kInvalid;
     const bool kept = band == Band::kObstacle || band == Band::kFloor || band == Band::kHole;
     return {p, band, kept && in_range ? bins_.bin_of(p.x(), p.y()) : AngleBins::kOutside, in_range};
   }
