@@ -14,6 +14,9 @@ endfunction()
 travkit_add_example(render_scenes render_scenes.cpp)
 travkit_add_example(pff_scan pff_scan.cpp)
 travkit_add_example(simulate_cloud simulate_cloud.cpp)
+travkit_add_example(table4 table4.cpp)
+travkit_add_example(floor_log floor_log.cpp)
+travkit_add_example(auto_mapping auto_mapping.cpp)
 
 # `cmake --build . --target examples` builds every example (used by scripts/demo).
 get_property(_travkit_examples GLOBAL PROPERTY TRAVKIT_EXAMPLES)

@@ -248,3 +248,64 @@ TEST_CASE("rays leaving the grid stop at its border", "[mapping][insertion]") {
   REQUIRE(far.observed(0, 10));
   REQUIRE(far.observed(19, 10));
 }
+
+TEST_CASE("clear_from_m leaves the sensor's blind zone untouched", "[mapping][insertion]") {
+  OccupancyGrid grid(100, 20, 0.05, Pose2{-0.5, -0.5, 0.0});
+  LaserScan scan = room_scan(4, 30.0f);  // beam 2 points along +x
+  scan.ranges = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN(), 3.0f,
+                 std::numeric_limits<float>::quiet_NaN()};
+  InsertionParams params;
+  params.clear_from_m = 1.0f;
+  travkit::mapping::insert_scan(grid, scan, Pose2{0.01, 0.01, 0.0}, params);
+  const auto near = grid.world_to_cell(0.9, 0.01);
+  const auto past = grid.world_to_cell(1.1, 0.01);
+  const auto end = grid.world_to_cell(3.01, 0.01);
+  CHECK_FALSE(grid.observed(near->x(), near->y()));
+  CHECK(grid.observed(past->x(), past->y()));
+  CHECK(grid.state(end->x(), end->y()) == CellState::kOccupied);
+  params.clear_from_m = std::numeric_limits<float>::infinity();
+  CHECK_THROWS_WITH(travkit::mapping::insert_scan(grid, scan, Pose2{0.01, 0.01, 0.0}, params),
+                    Catch::Contains("clear_from_m"));
+}
+
+TEST_CASE("clear_footprint sets the robot's disc free and nothing else", "[mapping][insertion]") {
+  OccupancyGrid grid(40, 40, 0.05, Pose2{0.0, 0.0, 0.0});
+  REQUIRE(grid.update_hit(20, 20));
+  const std::size_t set = travkit::mapping::clear_footprint(grid, 1.025, 1.025, 0.101);
+  CHECK(set == 13);  // centres within 2 cells: 1 + 4 + 4 + 4
+  CHECK(grid.state(20, 20) == CellState::kFree);
+  CHECK(grid.state(22, 20) == CellState::kFree);
+  CHECK_FALSE(grid.observed(22, 22));
+  CHECK_FALSE(grid.observed(23, 20));
+  // Off the grid and non-finite positions touch nothing.
+  CHECK(travkit::mapping::clear_footprint(grid, -5.0, -5.0, 0.2) == 0);
+  CHECK(travkit::mapping::clear_footprint(grid, std::nan(""), 1.0, 0.2) == 0);
+  CHECK(travkit::mapping::clear_footprint(grid, 0.0, 0.0, 0.06) == 1);  // the corner cell only
+  CHECK_THROWS_WITH(travkit::mapping::clear_footprint(grid, 1.0, 1.0, -0.1), Catch::Contains("radius_m"));
+}
+
+TEST_CASE("mark_hits marks chosen beam ends, optionally deeper, and clears nothing", "[mapping][insertion]") {
+  OccupancyGrid grid(100, 100, 0.05, Pose2{-2.5, -2.5, 0.0});
+  LaserScan scan = room_scan(4, 30.0f);  // -180, -90, 0, 90 deg
+  scan.ranges = {1.0f, 1.0f, 1.0f, std::numeric_limits<float>::infinity()};
+  const std::size_t marked =
+      travkit::mapping::mark_hits(grid, scan, Pose2{0.01, 0.01, 0.0}, [](std::size_t k) { return k == 1 || k == 2 || k == 3; });
+  CHECK(marked == 2);  // beam 0 not kept, beam 3 no return
+  std::size_t observed = 0;
+  for (int j = 0; j < grid.height(); ++j) {
+    for (int i = 0; i < grid.width(); ++i) observed += grid.observed(i, j);
+  }
+  CHECK(observed == 2);
+  const auto east = grid.world_to_cell(1.01, 0.01);
+  CHECK(grid.state(east->x(), east->y()) == CellState::kOccupied);
+  // With a depth the beam is marked from its end outwards: 1.0 .. 1.2 m is 5 cells.
+  OccupancyGrid deep(100, 100, 0.05, Pose2{-2.5, -2.5, 0.0});
+  CHECK(travkit::mapping::mark_hits(deep, scan, Pose2{0.01, 0.01, 0.0}, [](std::size_t k) { return k == 2; }, 0.2) ==
+        5);
+  const auto beyond = deep.world_to_cell(1.18, 0.01);
+  const auto before = deep.world_to_cell(0.98, 0.01);
+  CHECK(deep.observed(beyond->x(), beyond->y()));
+  CHECK_FALSE(deep.observed(before->x(), before->y()));
+  CHECK_THROWS_WITH(travkit::mapping::mark_hits(deep, scan, Pose2{}, [](std::size_t) { return true; }, -1.0),
+                    Catch::Contains("depth_m"));
+}

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <deque>
@@ -158,6 +159,16 @@ TEST_CASE("disconnected regions are not counted; diagonal walls do not leak", "[
   // 4-connectivity: only the 6 cells above-left of the diagonal wall.
   CHECK(traversable_area(g, {0.05, 0.35}, 0.0).cells == 6);
   CHECK(traversable_area(g, {0.75, 0.05}, 0.0).cells == 32 - 4 - 6);
+
+  // reached_cells lists exactly the region, and is emptied by a failed query.
+  TraversableAreaSolver solver;
+  REQUIRE(solver.solve(g, {0.05, 0.35}, 0.0).cells == 6);
+  std::vector<std::size_t> cells = solver.reached_cells();
+  std::sort(cells.begin(), cells.end());
+  // Row-major j * 8 + i: (0..2, 3), (0..1, 2), (0, 1).
+  CHECK(cells == std::vector<std::size_t>{8, 16, 17, 24, 25, 26});
+  solver.solve(g, {0.05, 0.05}, 0.0);  // on the wall
+  CHECK(solver.reached_cells().empty());
 }
 
 TEST_CASE("robot_radius_m is validated", "[mapping][traversable]") {

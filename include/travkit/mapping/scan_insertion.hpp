@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -65,12 +66,22 @@ struct InsertionParams {
   /// [m] beams with no return (+inf, >= range_max) mark free space up to
   /// min(this, range_max) and never an obstacle; 0 disables clearing.
   float no_return_clear_m = 3.0f;
+  /// [m] cells whose centre is nearer than this to the sensor are never
+  /// cleared. A scan made from a 3D sensor (PFF) says nothing about the
+  /// sensor's blind zone: a VLP-16 at h_f sees the top of a band reaching
+  /// h_r < h_f only beyond (h_f - h_r) / tan(15 deg), so nearer cells that
+  /// its rays cross may hold an obstacle it cannot see. 0 (default) clears
+  /// from the sensor's own cell, right for a 2D LiDAR.
+  float clear_from_m = 0.0f;
 
-  /// \throw travkit::Error unless no_return_clear_m is finite and >= 0.
+  /// \throw travkit::Error unless no_return_clear_m and clear_from_m are finite and >= 0.
   void validate() const {
     if (!(std::isfinite(no_return_clear_m) && no_return_clear_m >= 0.0f)) {
       travkit::detail::throw_error("InsertionParams.no_return_clear_m = ", no_return_clear_m,
                                    " m must be finite and >= 0");
+    }
+    if (!(std::isfinite(clear_from_m) && clear_from_m >= 0.0f)) {
+      travkit::detail::throw_error("InsertionParams.clear_from_m = ", clear_from_m, " m must be finite and >= 0");
     }
   }
 };
@@ -126,6 +137,8 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
   const Eigen::Vector2d sensor = grid.world_to_grid(T_map_sensor.x, T_map_sensor.y);
   const double w = grid.width(), h = grid.height();
   const double clear_m = std::min(double(params.no_return_clear_m), double(scan.range_max));
+  const double blind_cells = double(params.clear_from_m) / grid.resolution();
+  const double blind2 = blind_cells * blind_cells;
   for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
     const float r = scan.ranges[k];
     const bool no_return = r == std::numeric_limits<float>::infinity() || (std::isfinite(r) && r >= scan.range_max);
@@ -162,6 +175,10 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
       if (is_end && hit) {
         grid.update_hit(i, j);
       } else {
+        if (blind2 > 0.0) {
+          const double dx = double(i) + 0.5 - sensor.x(), dy = double(j) + 0.5 - sensor.y();
+          if (dx * dx + dy * dy < blind2) return true;
+        }
         grid.update_miss(i, j);
       }
       ++stats.cells_updated;
@@ -169,6 +186,71 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
     });
   }
   return stats;
+}
+
+/// Sets every cell whose centre lies within `radius_m` of (x, y) [m], the
+/// robot's footprint, to clamp_min: where the robot stands is free, and
+/// that is stronger evidence than any beam (a 3D sensor's blind zone
+/// usually covers it, so no beam may ever clear it). Cells outside the grid
+/// are skipped. Returns the number of cells set.
+/// \throw travkit::Error unless radius_m is finite and >= 0.
+inline std::size_t clear_footprint(OccupancyGrid& grid, double x, double y, double radius_m) {
+  if (!(std::isfinite(radius_m) && radius_m >= 0.0)) {
+    travkit::detail::throw_error("clear_footprint: radius_m = ", radius_m, " m must be finite and >= 0");
+  }
+  if (!(std::isfinite(x) && std::isfinite(y))) return 0;
+  const Eigen::Vector2d c = grid.world_to_grid(x, y);
+  const double r = radius_m / grid.resolution();
+  std::size_t updated = 0;
+  const int i0 = std::max(0, static_cast<int>(std::floor(c.x() - r))), i1 = std::min(grid.width() - 1, static_cast<int>(std::floor(c.x() + r)));
+  const int j0 = std::max(0, static_cast<int>(std::floor(c.y() - r))), j1 = std::min(grid.height() - 1, static_cast<int>(std::floor(c.y() + r)));
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const double dx = double(i) + 0.5 - c.x(), dy = double(j) + 0.5 - c.y();
+      if (dx * dx + dy * dy <= r * r && grid.set_probability(i, j, grid.params().clamp_min)) ++updated;
+    }
+  }
+  return updated;
+}
+
+/// Marks only hits, clearing nothing: for every hit beam k with `keep(k)`,
+/// the cells along the beam from its end out to `depth_m` beyond it each
+/// get one update_hit (depth_m = 0: the end cell alone). Used to keep
+/// hazards that later frames cannot see, e.g. the beams PFF closed with a
+/// virtual wall (pff::Filter::winners() == BinAccumulator::kVirtualWall) go
+/// into a layer of their own: a stair edge seen from 2 m is invisible from
+/// 0.5 m, where a VLP-16's lowest ring passes over the hole, and ordinary
+/// insertion would clear it again. A depth of a few decimetres covers the
+/// stretch between PFF's wall (the last floor return) and the true edge.
+/// Returns the number of cell updates. \throw travkit::Error unless depth_m is finite and >= 0.
+template <class Keep>
+std::size_t mark_hits(OccupancyGrid& grid, const LaserScan& scan, const Pose2& T_map_sensor, Keep&& keep,
+                      double depth_m = 0.0) {
+  if (!(std::isfinite(depth_m) && depth_m >= 0.0)) {
+    travkit::detail::throw_error("mark_hits: depth_m = ", depth_m, " m must be finite and >= 0");
+  }
+  std::size_t marked = 0;
+  for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
+    const float r = scan.ranges[k];
+    if (!(std::isfinite(r) && r >= scan.range_min && r < scan.range_max) || !keep(k)) continue;
+    const double angle = double(scan.angle(k)) + T_map_sensor.yaw;
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    const Eigen::Vector2d origin(T_map_sensor.x, T_map_sensor.y);
+    const Eigen::Vector2d a = grid.world_to_grid((origin + double(r) * dir).x(), (origin + double(r) * dir).y());
+    const Eigen::Vector2d b =
+        grid.world_to_grid((origin + (double(r) + depth_m) * dir).x(), (origin + (double(r) + depth_m) * dir).y());
+    // Far outside the grid the int cell indices of traverse_cells could
+    // overflow; such beams cannot mark anything anyway.
+    const double limit = 4.0 * double(grid.width() + grid.height());
+    if (!(std::abs(a.x()) < limit && std::abs(a.y()) < limit && std::abs(b.x()) < limit && std::abs(b.y()) < limit)) {
+      continue;
+    }
+    traverse_cells(a, b, [&](int i, int j) {
+      if (grid.update_hit(i, j)) ++marked;
+      return true;
+    });
+  }
+  return marked;
 }
 
 }  // namespace travkit::mapping

@@ -59,6 +59,7 @@ class TraversableAreaSolver {
     const int w = grid.width(), h = grid.height();
     const std::size_t n = std::size_t(w) * std::size_t(h);
     TraversableResult result;
+    queue_.clear();
     const std::optional<Eigen::Vector2i> robot = grid.world_to_cell(robot_xy.x(), robot_xy.y());
     if (!robot || grid.state(robot->x(), robot->y()) != CellState::kFree) return result;
 
@@ -108,6 +109,12 @@ class TraversableAreaSolver {
     result.area_m2 = double(result.cells) * grid.resolution() * grid.resolution();
     return result;
   }
+
+  /// Row-major indices (j * width + i) of the cells the last solve() reached,
+  /// in breadth-first order; empty when it returned area 0. Valid until the
+  /// next solve(). Experiments use it to ask where the region goes (e.g.
+  /// into a stairwell), not only how big it is.
+  [[nodiscard]] const std::vector<std::size_t>& reached_cells() const noexcept { return queue_; }
 
  private:
   [[nodiscard]] static std::size_t index(int i, int j, int w) noexcept {

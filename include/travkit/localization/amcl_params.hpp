@@ -1,0 +1,69 @@
+#pragma once
+// Every setting of Amcl in one struct, grouped as the filter uses them.
+#include <cmath>
+#include <cstddef>
+
+#include "travkit/core/angles.hpp"
+#include "travkit/core/error.hpp"
+#include "travkit/localization/likelihood_field.hpp"
+#include "travkit/localization/motion_model_params.hpp"
+
+namespace travkit::localization {
+
+/// Which odometry motion model moves the particles.
+enum class MotionModel { kDifferential, kOmni };
+
+struct AmclParams {
+  // Particle count (KLD-sampling, Fox 2003).
+  std::size_t min_particles = 500;   ///< fewest particles, >= 1
+  std::size_t max_particles = 5000;  ///< most particles (also the count of a global start), >= min_particles
+  double kld_err = 0.01;             ///< err: largest KL divergence to the true posterior, > 0
+  double kld_z = 2.326;              ///< z: upper 1 - delta standard normal quantile (2.326: delta = 0.01), > 0
+  double bin_xy_m = 0.5;             ///< [m] KLD histogram bin side in x and y, > 0
+  double bin_yaw_rad = deg_to_rad(10.0);  ///< [rad] KLD histogram bin width in yaw, > 0
+
+  // Recovery (augmented MCL, Probabilistic Robotics Table 8.3).
+  double alpha_slow = 0.001;  ///< decay of the long-term average likelihood, in [0, 1)
+  double alpha_fast = 0.1;    ///< decay of the short-term average, in [0, 1); 0 = no random particles
+
+  // When to update.
+  double update_min_distance_m = 0.2;          ///< [m] odometry travel that triggers an update, >= 0
+  double update_min_angle_rad = kPi<double> / 6;  ///< [rad] odometry rotation that triggers an update, >= 0
+
+  // Models.
+  MotionModel motion_model = MotionModel::kDifferential;
+  OdometryNoise odometry_noise;
+  LikelihoodFieldParams likelihood;
+
+  /// \throw travkit::Error naming the first field out of range.
+  void validate() const {
+    using travkit::detail::throw_error;
+    if (min_particles < 1) throw_error("AmclParams.min_particles = ", min_particles, " must be >= 1");
+    if (max_particles < min_particles) {
+      throw_error("AmclParams.max_particles = ", max_particles, " must be >= min_particles = ", min_particles);
+    }
+    if (max_particles > (std::size_t(1) << 24)) throw_error("AmclParams.max_particles = ", max_particles, " must be <= 2^24");
+    const auto positive = [](double v, const char* name) {
+      if (!(std::isfinite(v) && v > 0.0)) throw_error("AmclParams.", name, " = ", v, " must be finite and > 0");
+    };
+    positive(kld_err, "kld_err");
+    positive(kld_z, "kld_z");
+    positive(bin_xy_m, "bin_xy_m");
+    positive(bin_yaw_rad, "bin_yaw_rad");
+    if (!(alpha_slow >= 0.0 && alpha_slow < 1.0)) throw_error("AmclParams.alpha_slow = ", alpha_slow, " must be in [0, 1)");
+    if (!(alpha_fast >= 0.0 && alpha_fast < 1.0)) throw_error("AmclParams.alpha_fast = ", alpha_fast, " must be in [0, 1)");
+    if (alpha_fast > 0.0 && !(alpha_fast > alpha_slow)) {
+      throw_error("AmclParams.alpha_fast = ", alpha_fast, " must be > alpha_slow = ", alpha_slow, " (or 0)");
+    }
+    if (!(std::isfinite(update_min_distance_m) && update_min_distance_m >= 0.0)) {
+      throw_error("AmclParams.update_min_distance_m = ", update_min_distance_m, " m must be finite and >= 0");
+    }
+    if (!(std::isfinite(update_min_angle_rad) && update_min_angle_rad >= 0.0)) {
+      throw_error("AmclParams.update_min_angle_rad = ", update_min_angle_rad, " rad must be finite and >= 0");
+    }
+    odometry_noise.validate();
+    likelihood.validate();
+  }
+};
+
+}  // namespace travkit::localization

@@ -1,0 +1,155 @@
+#pragma once
+// The likelihood-field sensor model (Probabilistic Robotics, Sec. 6.4,
+// Table 6.3) on an exact distance transform of the map's occupied cells:
+// a beam's end point scores by its distance to the nearest obstacle.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "travkit/core/angles.hpp"
+#include "travkit/core/error.hpp"
+#include "travkit/core/laser_scan.hpp"
+#include "travkit/core/pose.hpp"
+#include "travkit/localization/distance_transform.hpp"
+#include "travkit/mapping/occupancy_grid.hpp"
+
+namespace travkit::localization {
+
+/// The mixture p(z) = z_hit N(d; 0, sigma_hit) + z_rand / max_range_m for
+/// a beam whose end point lies d [m] from the nearest occupied cell.
+struct LikelihoodFieldParams {
+  double z_hit = 0.9;           ///< weight of the Gaussian around obstacles, in [0, 1]
+  double z_rand = 0.1;          ///< weight of random readings, uniform over [0, max_range_m], in [0, 1]
+  double sigma_hit_m = 0.2;     ///< [m] standard deviation of the hit Gaussian, > 0
+  double max_distance_m = 2.0;  ///< [m] distance-transform cap: farther end points (and those off the map) count as this far, > 0
+  double max_range_m = 30.0;    ///< [m] readings at or beyond min(this, scan.range_max) are "no return" and skipped, > 0
+  int max_beams = 60;           ///< beams used per scan, spread evenly over it; 0 uses all
+
+  /// \throw travkit::Error naming the first field out of range, or when
+  ///        z_hit + z_rand is not in (0, 1].
+  void validate() const {
+    using travkit::detail::throw_error;
+    if (!(z_hit >= 0.0 && z_hit <= 1.0)) throw_error("LikelihoodFieldParams.z_hit = ", z_hit, " must be in [0, 1]");
+    if (!(z_rand >= 0.0 && z_rand <= 1.0)) throw_error("LikelihoodFieldParams.z_rand = ", z_rand, " must be in [0, 1]");
+    if (!(z_hit + z_rand > 0.0 && z_hit + z_rand <= 1.0 + 1e-12)) {
+      throw_error("LikelihoodFieldParams: z_hit + z_rand = ", z_hit + z_rand, " must be in (0, 1]");
+    }
+    if (!(std::isfinite(sigma_hit_m) && sigma_hit_m > 0.0)) {
+      throw_error("LikelihoodFieldParams.sigma_hit_m = ", sigma_hit_m, " m must be finite and > 0");
+    }
+    if (!(std::isfinite(max_distance_m) && max_distance_m > 0.0)) {
+      throw_error("LikelihoodFieldParams.max_distance_m = ", max_distance_m, " m must be finite and > 0");
+    }
+    if (!(std::isfinite(max_range_m) && max_range_m > 0.0)) {
+      throw_error("LikelihoodFieldParams.max_range_m = ", max_range_m, " m must be finite and > 0");
+    }
+    if (max_beams < 0) throw_error("LikelihoodFieldParams.max_beams = ", max_beams, " must be >= 0");
+  }
+};
+
+/// A beam end point in the robot's base frame, pre-divided by the map
+/// resolution [cells], so scoring a particle is a rotation and a lookup.
+struct BeamEndpoint {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+/// log p(z) per map cell, precomputed once from the distance transform; a
+/// particle's log-likelihood is the sum over the scan's selected beams
+/// (independent beams, Table 6.3's product).
+class LikelihoodField {
+ public:
+  /// \throw travkit::Error when params fail validate() or the cap is too
+  ///        many cells for DistanceTransform.
+  LikelihoodField(const mapping::OccupancyGrid& map, const LikelihoodFieldParams& params)
+      : params_(params), width_(map.width()), height_(map.height()), resolution_(map.resolution()),
+        T_grid_map_(map.origin().inverse()) {
+    params.validate();
+    const double cap_cells = std::ceil(params.max_distance_m / map.resolution());
+    if (!(cap_cells <= double(DistanceTransform::kMaxCapCells))) {
+      travkit::detail::throw_error("LikelihoodFieldParams.max_distance_m = ", params.max_distance_m,
+                                   " m is more than ", DistanceTransform::kMaxCapCells, " cells");
+    }
+    DistanceTransform transform;
+    transform.compute(map, std::max(1, static_cast<int>(cap_cells)));
+    log_p_.resize(transform.squared_distances().size());
+    for (std::size_t c = 0; c < log_p_.size(); ++c) {
+      const double d = std::sqrt(double(transform.squared_distances()[c])) * resolution_;
+      log_p_[c] = log_p(std::min(d, params.max_distance_m));
+    }
+    log_p_far_ = log_p(params.max_distance_m);
+  }
+
+  [[nodiscard]] const LikelihoodFieldParams& params() const noexcept { return params_; }
+
+  /// log p(z) of a beam ending at distance `d_m` [m] from the nearest obstacle.
+  [[nodiscard]] float log_p(double d_m) const noexcept {
+    const double norm = 1.0 / (std::sqrt(2.0 * kPi<double>) * params_.sigma_hit_m);
+    const double p = params_.z_hit * norm * std::exp(-0.5 * d_m * d_m / (params_.sigma_hit_m * params_.sigma_hit_m)) +
+                     params_.z_rand / params_.max_range_m;
+    return static_cast<float>(std::log(std::max(p, 1e-30)));
+  }
+
+  /// log p(z) for an end point in map-frame world coordinates (x, y) [m].
+  [[nodiscard]] float log_p_at(double x, double y) const noexcept {
+    const Eigen::Vector2d g = T_grid_map_.transform(Eigen::Vector2d(x, y)) / resolution_;
+    return lookup(g.x(), g.y());
+  }
+
+  /// Fills `out` with the end points of the selected beams of `scan`, taken
+  /// by the sensor at T_base_sensor on the robot: max_beams beams spread
+  /// evenly (beam round(k (n - 1) / (m - 1))), of which those that are not
+  /// hits are skipped: NaN, below range_min, +inf, or at or beyond
+  /// min(max_range_m, range_max). Allocates only when `out` must grow.
+  /// Returns the number of beams selected before skipping.
+  std::size_t endpoints(const LaserScan& scan, const Pose2& T_base_sensor, std::vector<BeamEndpoint>& out) const {
+    out.clear();
+    const std::size_t n = scan.ranges.size();
+    if (n == 0) return 0;
+    const std::size_t m = params_.max_beams == 0 ? n : std::min(n, std::size_t(params_.max_beams));
+    const double max_range = std::min(double(scan.range_max), params_.max_range_m);
+    const double inv_res = 1.0 / resolution_;
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t b = m == 1 ? 0 : (k * (n - 1) * 2 + (m - 1)) / (2 * (m - 1));  // round(k (n-1) / (m-1))
+      const double r = double(scan.ranges[b]);
+      if (!(std::isfinite(r) && r >= double(scan.range_min) && r < max_range)) continue;
+      const double a = double(scan.angle_min) + double(b) * double(scan.angle_increment);
+      const Eigen::Vector2d p = T_base_sensor.transform(Eigen::Vector2d(r * std::cos(a), r * std::sin(a)));
+      out.push_back({p.x() * inv_res, p.y() * inv_res});
+    }
+    return m;
+  }
+
+  /// Sum of log p(z) over `points` (from endpoints()) for the robot at
+  /// T_map_base. End points off the map count as max_distance_m away.
+  [[nodiscard]] double log_likelihood(const Pose2& T_map_base, const std::vector<BeamEndpoint>& points) const noexcept {
+    const Pose2 q = T_grid_map_ * T_map_base;
+    const double c = std::cos(q.yaw), s = std::sin(q.yaw);
+    const double inv_res = 1.0 / resolution_;
+    const double qx = q.x * inv_res, qy = q.y * inv_res;
+    double sum = 0.0;
+    for (const BeamEndpoint& p : points) sum += double(lookup(qx + c * p.x - s * p.y, qy + s * p.x + c * p.y));
+    return sum;
+  }
+
+ private:
+  [[nodiscard]] float lookup(double gx, double gy) const noexcept {
+    // Negated test so NaN lands outside too.
+    if (!(gx >= 0.0 && gy >= 0.0 && gx < double(width_) && gy < double(height_))) return log_p_far_;
+    const auto i = static_cast<std::size_t>(gx), j = static_cast<std::size_t>(gy);
+    return log_p_[j * std::size_t(width_) + i];
+  }
+
+  LikelihoodFieldParams params_;
+  int width_;
+  int height_;
+  double resolution_;
+  Pose2 T_grid_map_;
+  std::vector<float> log_p_;
+  float log_p_far_ = 0.0f;
+};
+
+}  // namespace travkit::localization
