@@ -4,6 +4,8 @@
 // baseline in the same binary is the 0.1 Hz low-pass alone.
 #include <benchmark/benchmark.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "travkit/floors/floors.hpp"

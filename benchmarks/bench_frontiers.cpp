@@ -7,10 +7,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <map>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "travkit/exploration/classified_grid.hpp"
@@ -156,22 +158,19 @@ void run_incremental(benchmark::State& state, int n) {
   report(state, window.cell_count(), detector.frontiers().frontier_cells, detector.frontiers().regions.size());
 }
 
-// One function per name, so the names are exactly BM_Frontiers_<Kind>_<N>
-// (Arg() would append "/N"); the cells counter gives the size instead of Complexity().
-#define TRAVKIT_FRONTIER_BENCHMARK(kind, n)                                        \
-  void BM_Frontiers_##kind##_##n(benchmark::State& state) { run_##kind(state, n); } \
-  BENCHMARK(BM_Frontiers_##kind##_##n)->Unit(benchmark::kMillisecond)
-
 }  // namespace
 
+// One function per name, so the names are exactly BM_Frontiers_<Kind>_<N>
+// (Arg() would append "/N"); the cells counter gives the size instead of Complexity().
+#define TRAVKIT_FRONTIER_BENCHMARK(kind, run, n)                                   \
+  void BM_Frontiers_##kind##_##n(benchmark::State& state) { run(state, n); } \
+  BENCHMARK(BM_Frontiers_##kind##_##n)->Unit(benchmark::kMillisecond)
+
 namespace {
-void run_Full(benchmark::State& state, int n) { run_full(state, n); }
-void run_Naive(benchmark::State& state, int n) { run_naive(state, n); }
-void run_Incremental(benchmark::State& state, int n) { run_incremental(state, n); }
-TRAVKIT_FRONTIER_BENCHMARK(Full, 2000);
-TRAVKIT_FRONTIER_BENCHMARK(Full, 4000);
-TRAVKIT_FRONTIER_BENCHMARK(Naive, 2000);
-TRAVKIT_FRONTIER_BENCHMARK(Naive, 4000);
-TRAVKIT_FRONTIER_BENCHMARK(Incremental, 2000);
-TRAVKIT_FRONTIER_BENCHMARK(Incremental, 4000);
+TRAVKIT_FRONTIER_BENCHMARK(Full, run_full, 2000);
+TRAVKIT_FRONTIER_BENCHMARK(Full, run_full, 4000);
+TRAVKIT_FRONTIER_BENCHMARK(Naive, run_naive, 2000);
+TRAVKIT_FRONTIER_BENCHMARK(Naive, run_naive, 4000);
+TRAVKIT_FRONTIER_BENCHMARK(Incremental, run_incremental, 2000);
+TRAVKIT_FRONTIER_BENCHMARK(Incremental, run_incremental, 4000);
 }  // namespace

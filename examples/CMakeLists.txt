@@ -15,6 +15,8 @@ travkit_add_example(render_scenes render_scenes.cpp)
 travkit_add_example(pff_scan pff_scan.cpp)
 travkit_add_example(simulate_cloud simulate_cloud.cpp)
 travkit_add_example(table4 table4.cpp)
+travkit_add_example(sales_floor_layers sales_floor_layers.cpp)
+travkit_add_example(stepper_slice stepper_slice.cpp)
 travkit_add_example(floor_log floor_log.cpp)
 travkit_add_example(auto_mapping auto_mapping.cpp)
 

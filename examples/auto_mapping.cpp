@@ -8,10 +8,13 @@
 // frontier regions, goal, path so far) and final.png. The last line printed
 // is always `coverage=<0..1> path_m=<m> goals=<n> time_s=<s>`, where time_s
 // is the simulated mission time (path / speed + a dwell per goal reached).
+#include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <string>
 
@@ -60,9 +63,12 @@ Options parse(int argc, char** argv) {
           }
           o.scene = value;
         } else if (flag == "--seed") {
+          // strtoull alone would accept " 5", "+5" and wrap "-1"; overflow sets ERANGE.
           char* end = nullptr;
+          errno = 0;
           const unsigned long long v = std::strtoull(value.c_str(), &end, 10);
-          if (value.empty() || value[0] == '-' || end != value.c_str() + value.size()) {
+          if (value.empty() || !std::isdigit(static_cast<unsigned char>(value[0])) ||
+              end != value.c_str() + value.size() || errno == ERANGE) {
             throw travkit_examples::UsageError("--seed: '" + value + "' is not a non-negative integer");
           }
           o.seed = v;
@@ -145,7 +151,10 @@ int main(int argc, char** argv) {
     const ex::ValidArea area = ex::ValidArea::rectangle(info.area.x_min, info.area.x_max, info.area.y_min,
                                                         info.area.y_max);
     const ex::SimExplorationParams params;
-    if (!options.png_dir.empty()) ::mkdir(options.png_dir.c_str(), 0755);
+    // Fail before the run, not at the first picture, when the directory cannot be made.
+    if (!options.png_dir.empty() && ::mkdir(options.png_dir.c_str(), 0755) != 0 && errno != EEXIST) {
+      throw travkit_examples::UsageError("--png-dir: cannot create '" + options.png_dir + "': " + std::strerror(errno));
+    }
     std::size_t step = 0;
     const auto t0 = std::chrono::steady_clock::now();
     const ex::SimExplorationResult result = ex::explore_scene(

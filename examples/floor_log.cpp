@@ -6,7 +6,9 @@
 //   floor_log --simulate paper31|elevator10|flat [--seed N] [--noise-pa X]
 //             [--drift-pa-per-hour X] [--write-csv FILE] [--write-acc-csv FILE] [--png out.png]
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -90,9 +92,14 @@ Options parse_args(int argc, char** argv) {
           o.simulate = v;
         }
         if (flag == "--seed") {
-          const float seed = travkit_examples::parse_float(flag, v);
-          if (seed < 0.0f || seed != std::floor(seed)) throw UsageError("--seed: '" + v + "' must be a whole number >= 0");
-          o.seed = static_cast<std::uint64_t>(seed);
+          // Parsed as an integer: through a float, seeds above 2^24 would silently change.
+          char* end = nullptr;
+          errno = 0;
+          const unsigned long long seed = std::strtoull(v.c_str(), &end, 10);
+          if (v.empty() || !std::isdigit(static_cast<unsigned char>(v[0])) || end != v.c_str() + v.size() ||
+              errno == ERANGE)
+            throw UsageError("--seed: '" + v + "' must be a whole number >= 0");
+          o.seed = seed;
         }
         if (flag == "--noise-pa") {
           o.noise_pa = double(travkit_examples::parse_float(flag, v));
@@ -184,7 +191,16 @@ void draw_png(const std::string& path, const Trace& tr, const std::vector<Event>
   constexpr int kWidth = 1400, kPlotH = 360, kStateH = 40, kFloorH = 160, kPad = 20;
   const int height = kPad + kPlotH + kPad + kStateH + kPad + kFloorH + kPad;
   travkit::viz::RgbImage image(kWidth, height, travkit::viz::colors::kWhite);
-  const double t0 = tr.raw.front().t_s, t1 = std::max(tr.raw.back().t_s, t0 + 1.0);
+  // The time axis spans the finite timestamps, whatever their order: a log
+  // may hold NaN or backward times, which the estimator rejects.
+  double t0 = 1e300, t1 = -1e300;
+  for (const TimedValue& s : tr.raw) {
+    if (!std::isfinite(s.t_s)) continue;
+    t0 = std::min(t0, s.t_s);
+    t1 = std::max(t1, s.t_s);
+  }
+  if (!(t1 >= t0)) t0 = t1 = 0.0;
+  t1 = std::max(t1, t0 + 1.0);
   double lo = 1e300, hi = -1e300;
   for (std::size_t k = 0; k < tr.raw.size(); ++k) {
     if (!std::isfinite(tr.filtered[k])) continue;
@@ -202,15 +218,19 @@ void draw_png(const std::string& path, const Trace& tr, const std::vector<Event>
   // Minute ticks on every panel.
   for (double t = std::ceil(t0 / 60.0) * 60.0; t <= t1; t += 60.0)
     image.line(col(t), kPad, col(t), height - kPad, tick);
-  // Pressure: raw dots, filtered line (the paper's blue and green).
+  // Pressure: raw dots, filtered line (the paper's blue and green). Raw
+  // readings beyond the plot (outliers, rejected junk) would land on the
+  // other panels, and a huge one would overflow the pixel conversion.
+  const auto drawable = [&](double t, double p) { return std::isfinite(t) && p >= lo && p <= hi; };
   for (const TimedValue& s : tr.raw)
-    if (std::isfinite(s.value)) image.set(col(s.t_s), row(s.value), raw);
+    if (drawable(s.t_s, s.value)) image.set(col(s.t_s), row(s.value), raw);
   for (std::size_t k = 1; k < tr.raw.size(); ++k)
-    if (std::isfinite(tr.filtered[k - 1]) && std::isfinite(tr.filtered[k]))
+    if (drawable(tr.raw[k - 1].t_s, tr.filtered[k - 1]) && drawable(tr.raw[k].t_s, tr.filtered[k]))
       image.line(col(tr.raw[k - 1].t_s), row(tr.filtered[k - 1]), col(tr.raw[k].t_s), row(tr.filtered[k]), filtered);
   // State band: green on a floor, orange on stairs, grey unknown; elevator rides in magenta below.
   const int state_top = kPad + kPlotH + kPad;
   for (std::size_t k = 0; k < tr.raw.size(); ++k) {
+    if (!std::isfinite(tr.raw[k].t_s)) continue;
     const auto s = tr.state[k];
     const auto c = s == travkit::floors::FloorState::kOnFloor ? floor_green
                    : s == travkit::floors::FloorState::kOnStairs ? stairs : unknown;
@@ -226,7 +246,7 @@ void draw_png(const std::string& path, const Trace& tr, const std::vector<Event>
   const auto floor_row = [&](int id) { return floor_top + kFloorH - int(std::lround((id + 0.5) * kFloorH / rows)); };
   for (int id = 0; id < rows; ++id) image.line(kPad, floor_row(id), kWidth - kPad, floor_row(id), tick);
   for (std::size_t k = 0; k < tr.raw.size(); ++k)
-    if (tr.floor[k] >= 0) image.dot(col(tr.raw[k].t_s), floor_row(tr.floor[k]), 1, floor_green);
+    if (tr.floor[k] >= 0 && std::isfinite(tr.raw[k].t_s)) image.dot(col(tr.raw[k].t_s), floor_row(tr.floor[k]), 1, floor_green);
   for (const Event& e : events)
     if (e.from >= 0 && e.to >= 0) image.line(col(e.t_end), floor_row(e.from), col(e.t_end), floor_row(e.to), e.elevator ? ride : stairs);
   for (int y0 : {kPad, state_top, floor_top}) {
@@ -270,14 +290,21 @@ int run(const Options& o) {
       events.push_back({e.transition->t_start_s, e.transition->t_end_s, false, e.transition->from_floor,
                         e.transition->to_floor, e.transition->height_change_m});
   }
+  // The detector sees the pressure too, interleaved by time, so rides the
+  // barometer contradicts are dropped (ElevatorDetector's cross-check).
   travkit::floors::ElevatorDetector detector;
-  std::size_t rides = 0, unmatched_rides = 0;
+  std::size_t rides = 0, unmatched_rides = 0, next_pressure = 0;
   for (const TimedValue& s : acc) {
+    for (; next_pressure < pressure.size() && !(pressure[next_pressure].t_s > s.t_s); ++next_pressure)
+      (void)detector.update_pressure(pressure[next_pressure].t_s, pressure[next_pressure].value);
     const auto e = detector.update(s.t_s, s.value);
     if (!e.ride) continue;
     ++rides;
     // A barometric transition overlapping the ride is that ride: it keeps its
     // floor ids and takes the accelerometer's height (paper 001, Sec. V-D).
+    // The 30 s slack: the estimator ends a transition only once its 10 s
+    // window has been quiet for floor_hold_s, and on a short ride it may
+    // even start after the car has stopped.
     auto match = std::find_if(events.begin(), events.end(), [&](const Event& b) {
       return !b.elevator && b.t_end >= e.ride->t_start_s && b.t_start <= e.ride->t_end_s + 30.0;
     });
@@ -302,10 +329,17 @@ int run(const Options& o) {
   std::printf("# samples: %zu pressure (%zu used; rejected: %zu not finite, %zu out of range, %zu bad time, %zu stuck; %zu gaps)",
               pressure.size(), st.accepted, st.rejected_not_finite, st.rejected_out_of_range, st.rejected_time, st.stuck, st.gaps);
   std::printf(", %zu acceleration\n", acc.size());
+  double first_s = 1e300, last_s = -1e300;  // over finite times: a log may hold NaN ones
+  for (const TimedValue& s : pressure) {
+    if (!std::isfinite(s.t_s)) continue;
+    first_s = std::min(first_s, s.t_s);
+    last_s = std::max(last_s, s.t_s);
+  }
   std::printf("# duration: %.1f s; barometer noise %.2f Pa RMS; weather drift followed: %.1f Pa\n",
-              pressure.back().t_s - pressure.front().t_s, estimator.noise_sigma_pa(), estimator.drift_pa());
-  std::printf("# events: %zu (%zu stairs, %zu elevator); %zu rides from the accelerometer (%zu without a barometric match)\n",
-              events.size(), stairs, events.size() - stairs, rides, unmatched_rides);
+              last_s >= first_s ? last_s - first_s : 0.0, estimator.noise_sigma_pa(), estimator.drift_pa());
+  std::printf("# events: %zu (%zu stairs, %zu elevator); %zu rides from the accelerometer (%zu without a barometric match,"
+              " %zu more refused by the barometer cross-check)\n",
+              events.size(), stairs, events.size() - stairs, rides, unmatched_rides, detector.stats().dropped_barometer);
   std::printf("# floors: %zu;", floors.size());
   for (const auto& f : floors) std::printf(" %d at %+.2f m", f.id, estimator.height_above_first_m(f.id));
   std::printf(" (relative to floor 0)\n");

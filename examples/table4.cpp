@@ -11,10 +11,9 @@
 #include <string>
 #include <vector>
 
-#include <sys/stat.h>
-
 #include "cli.hpp"
 #include "map_pictures.hpp"
+#include "output_dir.hpp"
 #include "png_writer.hpp"
 #include "travkit/experiments/table4.hpp"
 #include "travkit/sim/paper000_scenes.hpp"
@@ -49,13 +48,6 @@ radius 0.2 m reaches green, the part of it the truth says is blocked red
 constexpr travkit::viz::Rgb kRegion{150, 225, 150};
 constexpr travkit::viz::Rgb kWrong{230, 40, 40};
 constexpr travkit::viz::Rgb kRoute{40, 90, 220};
-
-void make_dirs(const std::string& path) {
-  for (std::size_t slash = path.find('/', 1); ; slash = path.find('/', slash + 1)) {
-    ::mkdir(path.substr(0, slash).c_str(), 0755);
-    if (slash == std::string::npos) break;
-  }
-}
 
 void draw(const travkit::experiments::Table4Result& result, const travkit::experiments::Table4Map& m,
           const std::string& path) {
@@ -110,7 +102,7 @@ int main(int argc, char** argv) {
       const std::size_t slash = out_dir.find_last_of('/');
       csv_path = (slash == std::string::npos ? std::string(".") : out_dir.substr(0, slash)) + "/table4.csv";
     }
-    make_dirs(out_dir);
+    travkit_examples::make_dirs(out_dir);
     std::vector<travkit::sim::SceneWithInfo> scenes;
     if (scene_name != "stairs") scenes.push_back(travkit::sim::office_scene());
     if (scene_name != "office") scenes.push_back(travkit::sim::stairs_scene());

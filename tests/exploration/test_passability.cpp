@@ -80,3 +80,23 @@ TEST_CASE("inflation blocks open cells near obstacles, not near unknown", "[expl
   CHECK_THROWS_WITH(map.build(g, -0.1), Catch::Contains("robot_radius_m"));
   CHECK_THROWS_WITH(map.build(g, std::nan("")), Catch::Contains("robot_radius_m"));
 }
+
+TEST_CASE("a radius far beyond the grid blocks every open cell without a huge disc", "[exploration][passability]") {
+  // Offsets longer than the grid reach no cell; before the disc was capped a
+  // 1e6 m radius meant ~3e14 offsets (and int overflow in their squares).
+  const ClassifiedGrid g = grid_from({"..........", "....#.....", ".........."});
+  PassabilityMap map;
+  map.build(g, 1e6);
+  for (int j = 0; j < g.height(); ++j)
+    for (int i = 0; i < g.width(); ++i) CHECK_FALSE(map.passable(i, j));
+  travkit::mapping::ObstacleInflation inflation;
+  std::size_t blocked = 0;
+  inflation.apply(
+      10, 3, 1e7, [](int i, int j) { return i == 4 && j == 1; }, [&](int, int) { ++blocked; });
+  CHECK(blocked == 30);
+  CHECK(inflation.disc().size() == std::size_t(19 * 5));
+  // The exact-multiple rule: radius 2 cells includes (2, 0) and (0, 2), not (2, 1).
+  inflation.apply(
+      10, 10, 2.0, [](int, int) { return false; }, [](int, int) {});
+  CHECK(inflation.disc().size() == 13);
+}

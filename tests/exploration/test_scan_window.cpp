@@ -49,3 +49,19 @@ TEST_CASE("every cell insert_scan changes lies in the window", "[exploration][sc
   }
   CHECK(smaller > 10);  // the window is not trivially the whole grid
 }
+
+TEST_CASE("a non-finite pose gives an empty window", "[exploration][scan_window]") {
+  OccupancyGrid grid(40, 30, 0.1);
+  LaserScan scan;
+  scan.angle_min = -1.0f;
+  scan.angle_increment = 0.1f;
+  scan.angle_max = 1.0f;
+  scan.range_min = 0.1f;
+  scan.range_max = 4.0f;
+  scan.ranges.assign(21, 1.5f);
+  const double nan = std::nan("");
+  for (const Pose2& pose : {Pose2{nan, 1.0, 0.0}, Pose2{1.0, 1.0, nan}, Pose2{1.0, std::numeric_limits<double>::infinity(), 0.0}}) {
+    CHECK(scan_window(grid, scan, pose).empty());
+  }
+  CHECK_FALSE(scan_window(grid, scan, Pose2{1.0, 1.0, 0.0}).empty());
+}

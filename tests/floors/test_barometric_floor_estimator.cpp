@@ -71,7 +71,8 @@ TEST_CASE("paper 001's 31-minute trace: all 18 staircase traversals found, revis
   const floors_test::Score s = floors_test::score(trace, events);
   REQUIRE(s.truth == 18);
   CHECK(s.missed == 0);
-  CHECK(s.spurious <= 1);  // the issue allows one per hour; this trace is 31 minutes
+  // The issue allows one spurious transition per hour; docs/floors.md claims none here.
+  CHECK(s.spurious == 0);
   CHECK(s.ids_consistent);
   CHECK(estimator.mixture().floors().size() == 3);
   CHECK(s.max_height_error_m < 1.0);

@@ -49,6 +49,26 @@ void check_rides(const travkit::sim::FloorsTrace& trace, const std::vector<Eleva
   CHECK(rides.size() == truth);
 }
 
+/// Both streams in time order on one clock, as a logger interleaves them.
+std::vector<ElevatorRide> run_with_pressure(ElevatorDetector& detector, const std::vector<TimedValue>& acc,
+                                            const std::vector<TimedValue>& pressure) {
+  std::vector<ElevatorRide> rides;
+  std::size_t p = 0;
+  for (const TimedValue& sample : acc) {
+    for (; p < pressure.size() && pressure[p].t_s <= sample.t_s; ++p)
+      (void)detector.update_pressure(pressure[p].t_s, pressure[p].value);
+    const auto estimate = detector.update(sample.t_s, sample.value);
+    if (estimate.ride) rides.push_back(*estimate.ride);
+  }
+  return rides;
+}
+
+std::size_t elevator_rides(const travkit::sim::FloorsTrace& trace) {
+  std::size_t n = 0;
+  for (const auto& t : trace.transitions) n += t.kind == MoveKind::kElevator ? 1 : 0;
+  return n;
+}
+
 }  // namespace
 
 TEST_CASE("the 10-floor elevator trace: every ride found, heights within 10 percent", "[floors][elevator]") {
@@ -160,4 +180,47 @@ TEST_CASE("elevator detector rejects invalid parameters and resets", "[floors][e
   detector.reset();
   CHECK(detector.stats().accepted == 0);
   CHECK(detector.phase() == RidePhase::kIdle);
+}
+
+TEST_CASE("the barometer confirms every true ride and refuses rides it did not feel", "[floors][elevator][barometer]") {
+  const double noise_pa = GENERATE(1.0, 3.0, 10.0);
+  const std::uint64_t seed = GENERATE(1u, 2u);
+  CAPTURE(noise_pa, seed);
+  const auto trace = travkit::sim::simulate_floors_trace(travkit::sim::elevator10_trace_spec(seed, noise_pa, 100.0));
+  REQUIRE(elevator_rides(trace) == 7);
+  ElevatorDetector checked;
+  const auto rides = run_with_pressure(checked, trace.acc_z, trace.pressure);
+  check_rides(trace, rides, 0.10);
+  CHECK(checked.stats().dropped_barometer == 0);
+  for (const ElevatorRide& r : rides) {
+    REQUIRE(r.barometric_height_m);
+    CHECK(std::abs(*r.barometric_height_m - r.height_m) <= 1.0 + 0.25 * std::abs(r.height_m));
+  }
+  // The same accelerometer with the pressure of a user who never left the
+  // floor (a phone moved up and down in the hand): every candidate refused.
+  auto flat_spec = travkit::sim::flat_walk_trace_spec(seed, noise_pa, 100.0, trace.duration_s + 60.0);
+  flat_spec.imu_rate_hz = 0.0;
+  const auto flat = travkit::sim::simulate_floors_trace(flat_spec);
+  ElevatorDetector contradicted;
+  CHECK(run_with_pressure(contradicted, trace.acc_z, flat.pressure).empty());
+  CHECK(contradicted.stats().dropped_barometer == 7);
+}
+
+TEST_CASE("without fresh pressure the rides are reported unchecked", "[floors][elevator][barometer]") {
+  const auto trace = travkit::sim::simulate_floors_trace(travkit::sim::elevator10_trace_spec(3));
+  ElevatorDetector alone;
+  const auto expected = run(alone, trace.acc_z);
+  REQUIRE(expected.size() == 7);
+  // The whole pressure log first, then the accelerometer: never fresh at a ride.
+  ElevatorDetector misfed;
+  for (const TimedValue& p : trace.pressure) (void)misfed.update_pressure(p.t_s, p.value);
+  const auto rides = run(misfed, trace.acc_z);
+  REQUIRE(rides.size() == expected.size());
+  for (std::size_t k = 0; k < rides.size(); ++k) {
+    CHECK_FALSE(rides[k].barometric_height_m);
+    CHECK(rides[k].height_m == expected[k].height_m);
+  }
+  CHECK(misfed.update_pressure(trace.duration_s + 1.0, std::nan("")) == SampleStatus::kRejectedNotFinite);
+  CHECK(misfed.update_pressure(trace.duration_s + 2.0, 5.0) == SampleStatus::kRejectedOutOfRange);
+  CHECK(misfed.update_pressure(0.0, 101000.0) == SampleStatus::kRejectedTime);
 }

@@ -28,4 +28,8 @@ TEST_CASE("ElevatorParams rejects bad values naming the field", "[floors][params
   fails([](auto& p) { p.max_gap_s = 0.0; }, "max_gap_s");
   fails([](auto& p) { p.stuck_after_s = -1.0; }, "stuck_after_s");
   fails([](auto& p) { p.max_abs_acceleration_mps2 = 0.0; }, "max_abs_acceleration_mps2");
+  fails([](auto& p) { p.baro_smoothing_cutoff_hz = 0.0; }, "baro_smoothing_cutoff_hz");
+  fails([](auto& p) { p.baro_tolerance_m = std::nan(""); }, "baro_tolerance_m");
+  fails([](auto& p) { p.baro_tolerance_ratio = -0.1; }, "baro_tolerance_ratio");
+  fails([](auto& p) { p.baro_max_age_s = 0.0; }, "baro_max_age_s");
 }

@@ -70,8 +70,20 @@ TEST_CASE("the paper's room scan gives a 0.9 m slice map that matches the scene"
   const auto stats = mapper.build(readings, T_map_sensor, map);
   CHECK(stats.readings == 320000u);
   CHECK(stats.valid_readings > 250000u);
-  CHECK(stats.points + stats.duplicates == stats.valid_readings);
+  CHECK(stats.points > 1000u);
+  CHECK(stats.points + stats.duplicates < stats.valid_readings / 10);  // the slice is a few percent of the scan
   CHECK(stats.insertion.obstacle_cells > 100u);
+
+  // Quantising only the slice candidates gives the map of quantising all first.
+  travkit::mapping::PointQuantiser all;
+  all.quantise(mapper.converted());
+  travkit::mapping::CloudBandInserter inserter(SliceParams{}.band());
+  OccupancyGrid reference = travkit::sim::grid_covering(office.area, 0.05, 0.5, one_shot);
+  inserter.insert(reference, all.positions(), T_map_sensor);
+  std::size_t differ = 0;
+  for (int j = 0; j < map.height(); ++j)
+    for (int i = 0; i < map.width(); ++i) differ += map.log_odds_at(i, j) != reference.log_odds_at(i, j);
+  CHECK(differ == 0);
 
   // Ground truth: the slice 0.875-0.925 m of the scene itself.
   OccupancyGrid truth = travkit::sim::grid_covering(office.area, 0.05, 0.5);

@@ -16,5 +16,6 @@
 #include "travkit/exploration/median_filter.hpp"
 #include "travkit/exploration/passability.hpp"
 #include "travkit/exploration/scan_window.hpp"
+#include "travkit/exploration/sim_exploration_config.hpp"
 #include "travkit/exploration/simulated_exploration.hpp"
 #include "travkit/exploration/valid_area.hpp"

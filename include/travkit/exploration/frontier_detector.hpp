@@ -80,6 +80,8 @@ class FrontierDetector {
   /// geometry changed.
   const FrontierSet& update(const ClassifiedGrid& raw, const CellWindow& changed) {
     if (!ready_ || raw.empty() || !filtered_.same_geometry(raw)) return detect(raw);
+    // Nothing changed. Checked before growing: grown() of an empty window is not empty.
+    if (changed.empty()) return result_;
     const int w = raw.width(), h = raw.height();
     const CellWindow filtered_window = changed.grown(median_.radius()).clipped(w, h);
     if (filtered_window.empty()) return result_;

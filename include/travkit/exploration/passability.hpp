@@ -12,15 +12,17 @@
 
 #include "travkit/core/error.hpp"
 #include "travkit/exploration/classified_grid.hpp"
+#include "travkit/mapping/traversable_area.hpp"
 
 namespace travkit::exploration {
 
-/// The inflation rule is the one of mapping::TraversableAreaSolver, so the
-/// two agree cell for cell: a cell is blocked when the centre of an
-/// occupied cell lies within robot_radius_m of its centre (with the same
-/// 1e-9 relative tolerance), unknown cells neither drive nor inflate, the
-/// grid border does not inflate. Kept separate because it runs on a
-/// ClassifiedGrid (any source map, median or not) and exposes the mask.
+/// Inflation is mapping::ObstacleInflation, the rule TraversableAreaSolver
+/// uses too, so the two agree cell for cell: a cell is blocked when the
+/// centre of an occupied cell lies within robot_radius_m of its centre;
+/// unknown cells neither drive nor inflate, the grid border does not
+/// inflate. A map of its own (not the solver's) because it runs on a
+/// ClassifiedGrid (any source map, median-filtered or not) and keeps
+/// "open but blocked" apart, which the escape rule below needs.
 ///
 /// Moves (used by DistanceField and GridPlanner): 8-connected, a diagonal
 /// only when both cells it cuts past are allowed too, so the reachable set
@@ -44,18 +46,13 @@ class PassabilityMap {
     const CellClass* cells = grid.data();
     for (std::size_t c = 0; c < n; ++c) state_[c] = cells[c] == CellClass::kOpen ? kPassable : kClosed;
     if (robot_radius_m <= 0.0 || n == 0) return;
-    build_disc(robot_radius_m / grid.resolution());
-    for (int j = 0; j < height_; ++j) {
-      for (int i = 0; i < width_; ++i) {
-        if (cells[index(i, j)] != CellClass::kOccupied) continue;
-        for (const Eigen::Vector2i& d : disc_) {
-          const int bi = i + d.x(), bj = j + d.y();
-          if (bi < 0 || bj < 0 || bi >= width_ || bj >= height_) continue;
-          std::uint8_t& s = state_[index(bi, bj)];
+    inflation_.apply(
+        width_, height_, robot_radius_m / grid.resolution(),
+        [&](int i, int j) { return cells[index(i, j)] == CellClass::kOccupied; },
+        [&](int i, int j) {
+          std::uint8_t& s = state_[index(i, j)];
           if (s == kPassable) s = kBlockedOpen;
-        }
-      }
-    }
+        });
   }
 
   [[nodiscard]] int width() const noexcept { return width_; }
@@ -89,25 +86,11 @@ class PassabilityMap {
   static constexpr std::uint8_t kPassable = 1;     // open, no obstacle within the radius
   static constexpr std::uint8_t kBlockedOpen = 2;  // open but too close to an obstacle
 
-  void build_disc(double radius_cells) {
-    if (radius_cells == disc_radius_cells_) return;
-    disc_radius_cells_ = radius_cells;
-    disc_.clear();
-    const double r2 = radius_cells * radius_cells * (1.0 + 1e-9);
-    const int reach = static_cast<int>(std::floor(radius_cells * (1.0 + 1e-9)));
-    for (int dj = -reach; dj <= reach; ++dj) {
-      for (int di = -reach; di <= reach; ++di) {
-        if (double(di * di + dj * dj) <= r2) disc_.emplace_back(di, dj);
-      }
-    }
-  }
-
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 1.0;
   std::vector<std::uint8_t> state_;
-  std::vector<Eigen::Vector2i> disc_;
-  double disc_radius_cells_ = -1.0;
+  mapping::ObstacleInflation inflation_;
 };
 
 }  // namespace travkit::exploration

@@ -20,11 +20,13 @@ namespace travkit::exploration {
 /// may update for this scan: the sensor's cell and each used beam's end
 /// (the hit, or the no-return clearing length), one cell of margin for
 /// rounding. Follows insert_scan's rules for which beams are used; costs one
-/// pass over the ranges, no traversal.
+/// pass over the ranges, no traversal. A non-finite pose gives an empty window.
 [[nodiscard]] inline CellWindow scan_window(const mapping::OccupancyGrid& grid, const LaserScan& scan,
                                             const Pose2& T_map_sensor, const mapping::InsertionParams& params = {}) {
   params.validate();
   const Eigen::Vector2d sensor = grid.world_to_grid(T_map_sensor.x, T_map_sensor.y);
+  // A non-finite pose puts no ray in the grid; converting NaN to int below would be undefined.
+  if (!sensor.allFinite() || !std::isfinite(T_map_sensor.yaw)) return {};
   Eigen::Vector2d lo = sensor, hi = sensor;
   const double clear_m = std::min(double(params.no_return_clear_m), double(scan.range_max));
   for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
@@ -37,6 +39,7 @@ namespace travkit::exploration {
     const double angle = double(scan.angle(k)) + T_map_sensor.yaw;
     const Eigen::Vector2d end = grid.world_to_grid(T_map_sensor.x + length * std::cos(angle),
                                                    T_map_sensor.y + length * std::sin(angle));
+    if (!end.allFinite()) continue;  // a NaN angle (bad angle fields): insert_scan cannot use it either
     lo = lo.cwiseMin(end);
     hi = hi.cwiseMax(end);
   }

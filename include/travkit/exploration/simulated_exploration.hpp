@@ -24,6 +24,7 @@
 #include "travkit/exploration/grid_planner.hpp"
 #include "travkit/exploration/passability.hpp"
 #include "travkit/exploration/scan_window.hpp"
+#include "travkit/exploration/sim_exploration_config.hpp"
 #include "travkit/exploration/valid_area.hpp"
 #include "travkit/mapping/occupancy_grid.hpp"
 #include "travkit/mapping/scan_insertion.hpp"
@@ -34,56 +35,6 @@
 #include "travkit/sim/scene.hpp"
 
 namespace travkit::exploration {
-
-/// A low-cost 2D LiDAR: 360 deg at 0.5 deg, 0.15-8 m, 0.25 m above the floor.
-[[nodiscard]] inline sensors::Lidar2dParams low_cost_lidar() noexcept {
-  sensors::Lidar2dParams p;
-  p.angle_increment_rad = kPi<float> / 360.0f;
-  p.angle_min_rad = -kPi<float>;
-  p.angle_max_rad = kPi<float> - p.angle_increment_rad;
-  p.range_min_m = 0.15f;
-  p.range_max_m = 8.0f;
-  p.mount_height_m = 0.25f;
-  return p;
-}
-
-struct SimExplorationParams {
-  sensors::Lidar2dParams lidar = low_cost_lidar();  ///< the robot's scanner, mounted at the robot's centre
-  sim::RangeNoise noise{true, 0.01, 0.0, 0.005};    ///< range noise of the scans (seeded by the caller)
-  double resolution_m = 0.05;                       ///< [m] map cell side
-  double map_margin_m = 0.5;                        ///< [m] map bounds = scene bounds grown by this
-  double robot_radius_m = 0.2;                      ///< [m] obstacles are inflated by this for goals and paths
-  double speed_mps = 0.4;                           ///< [m/s] fixed driving speed
-  double scan_spacing_m = 0.25;                     ///< [m] travel between scans along the path
-  double dwell_s = 1.0;                             ///< [s] standing at each goal, scanning (Sec. 4.2.2)
-  double blacklist_radius_m = 0.4;                  ///< [m] around goals reached without the frontier going away
-  int max_goals = 400;                              ///< safety net only: the loop must end long before
-  FrontierParams frontiers;                         ///< median size and region size limits
-  mapping::InsertionParams insertion;               ///< scan insertion rules
-
-  /// \throw travkit::Error naming the field out of range.
-  void validate() const {
-    using travkit::detail::throw_error;
-    lidar.validate();
-    noise.validate();
-    frontiers.validate();
-    insertion.validate();
-    const auto positive = [](double v, const char* name) {
-      if (!(std::isfinite(v) && v > 0.0)) throw_error("SimExplorationParams.", name, " = ", v, " must be finite and > 0");
-    };
-    positive(resolution_m, "resolution_m");
-    positive(speed_mps, "speed_mps");
-    positive(scan_spacing_m, "scan_spacing_m");
-    const auto non_negative = [](double v, const char* name) {
-      if (!(std::isfinite(v) && v >= 0.0)) throw_error("SimExplorationParams.", name, " = ", v, " must be finite and >= 0");
-    };
-    non_negative(map_margin_m, "map_margin_m");
-    non_negative(robot_radius_m, "robot_radius_m");
-    non_negative(dwell_s, "dwell_s");
-    non_negative(blacklist_radius_m, "blacklist_radius_m");
-    if (max_goals < 1) throw_error("SimExplorationParams.max_goals = ", max_goals, " must be >= 1");
-  }
-};
 
 enum class ExplorationEnd : std::uint8_t {
   kNoFrontierLeft,       ///< no frontier region inside the valid area
@@ -131,15 +82,23 @@ struct ExplorationSnapshot {
 /// `bounds` is the scene's extent [m] (the map is that grown by the margin).
 /// `on_goal(const ExplorationSnapshot&)` is called after every goal choice,
 /// the last one included, e.g. to write a picture per step.
-/// \throw travkit::Error when params are invalid.
+/// \throw travkit::Error when params are invalid or the map would exceed
+///        mapping::kMaxGridCells.
 template <class OnGoal>
 SimExplorationResult explore_scene(const sim::Scene& scene, const sim::Rect& bounds, const Pose2& start,
                                    const ValidArea& area, const SimExplorationParams& params, std::uint64_t seed,
                                    OnGoal&& on_goal) {
   params.validate();
   const double res = params.resolution_m;
-  const int width = static_cast<int>(std::ceil((bounds.width() + 2.0 * params.map_margin_m) / res));
-  const int height = static_cast<int>(std::ceil((bounds.height() + 2.0 * params.map_margin_m) / res));
+  const double width_cells = std::ceil((bounds.width() + 2.0 * params.map_margin_m) / res);
+  const double height_cells = std::ceil((bounds.height() + 2.0 * params.map_margin_m) / res);
+  // Checked in double: converting a larger (or NaN) count to int is undefined.
+  if (!(width_cells >= 1.0 && height_cells >= 1.0 && width_cells * height_cells <= double(mapping::kMaxGridCells))) {
+    travkit::detail::throw_error("explore_scene: the map of ", width_cells, " x ", height_cells,
+                                 " cells (bounds grown by map_margin_m at resolution_m) must have 1 to ",
+                                 mapping::kMaxGridCells, " cells");
+  }
+  const int width = static_cast<int>(width_cells), height = static_cast<int>(height_cells);
   SimExplorationResult out{
       mapping::OccupancyGrid(width, height, res,
                              Pose2{bounds.x_min - params.map_margin_m, bounds.y_min - params.map_margin_m, 0.0}),
@@ -212,11 +171,16 @@ SimExplorationResult explore_scene(const sim::Scene& scene, const sim::Rect& bou
         since_scan = 0.0;
         scan_here();
         // Re-choose once the goal's unknown has been seen, or when the rest
-        // of the path runs into an obstacle seen on the way.
+        // of the path runs into an obstacle seen on the way. Only a change
+        // counts: a path that escapes the inflated band from a blocked start
+        // crosses blocked cells by design, and cutting it short at every scan
+        // would spend a goal per scan_spacing_m until the band is left.
         if (!still_frontier(goal.cell)) { cut_short = true; break; }
         current.build(out.classified, params.robot_radius_m);
+        const PassabilityMap& planned = selector.passability();
         for (std::size_t m = k; m < plan.cells.size(); ++m) {
-          if (!current.passable(plan.cells[m].x(), plan.cells[m].y())) {
+          const int ci = plan.cells[m].x(), cj = plan.cells[m].y();
+          if (!current.open(ci, cj) || (planned.passable(ci, cj) && !current.passable(ci, cj))) {
             cut_short = true;
             ++out.replans;
             break;

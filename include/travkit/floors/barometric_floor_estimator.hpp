@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "travkit/floors/floor_estimate.hpp"
 #include "travkit/floors/floor_estimator_params.hpp"
 #include "travkit/floors/floor_mixture.hpp"
 #include "travkit/floors/low_pass_filter.hpp"
@@ -15,42 +16,6 @@
 #include "travkit/floors/windowed_variance.hpp"
 
 namespace travkit::floors {
-
-enum class FloorState {
-  kUnknown,   ///< the window is not yet full (start, or after a gap or a stuck sensor): no floor yet
-  kOnFloor,   ///< window variance below thresh1: on a floor, `floor` is set
-  kOnStairs,  ///< window variance above thresh1: between floors, no floor
-};
-
-/// A change of floor, reported on the sample that ends it.
-struct FloorTransition {
-  double t_start_s = 0.0;        ///< [s] when the stairs were detected (after a gap: the last sample before it)
-  double t_end_s = 0.0;          ///< [s] when the user was found on a floor again
-  int from_floor = 0;            ///< floor id before
-  int to_floor = 0;              ///< floor id after; never equal to from_floor
-  bool new_floor = false;        ///< true: to_floor was created by this transition (NewGM); false: a revisit
-  bool after_gap = false;        ///< the data had a gap or a stuck sensor in between: the cause is unknown
-  double height_change_m = 0.0;  ///< [m] up is positive: hypsometric height between the two floors' means
-};
-
-/// The estimator's answer for one sample.
-struct FloorEstimate {
-  SampleStatus status = SampleStatus::kAccepted;  ///< what was done with the sample (see SampleStatus)
-  FloorState state = FloorState::kUnknown;
-  std::optional<int> floor;                       ///< current floor id; none on stairs or while unknown
-  double filtered_pa = 0.0;                       ///< [Pa] p_filt, the low-passed pressure; NaN before any sample
-  double variance_pa2 = 0.0;                      ///< [Pa^2] variance of the 10 s window
-  std::optional<FloorTransition> transition;      ///< set on the sample that ends a change of floor
-};
-
-/// Counts since construction or reset().
-struct FloorEstimatorStats {
-  std::size_t accepted = 0, rejected_not_finite = 0, rejected_out_of_range = 0, rejected_time = 0, stuck = 0;
-  std::size_t gaps = 0;                   ///< restarts after a gap or a stuck sensor
-  std::size_t transitions = 0;            ///< FloorTransition events reported
-  std::size_t returns_to_same_floor = 0;  ///< stairs episodes that ended on the floor they began on (no event)
-  std::size_t floors_refused = 0;         ///< new floors not created because max_floors were kept
-};
 
 /// The barometric Gaussian-mixture floor estimator. Rejected samples leave
 /// every number untouched (see SampleGuard); nothing allocates after the
@@ -74,11 +39,12 @@ class BarometricFloorEstimator {
     floor_.reset();
     from_floor_.reset();
     quiet_since_s_.reset();
-    drift_pa_ = drift_rate_pa_per_s_ = drift_ref_s_ = 0.0;
+    drift_pa_ = drift_rate_pa_per_s_ = drift_ref_s_ = anchored_at_s_ = 0.0;
+    stairs_start_s_ = last_stored_s_ = last_accepted_s_ = arrived_s_ = 0.0;
     learning_ = gap_pending_ = false;
     has_sample_ = has_raw_ = false;
     noise_samples_ = 0;
-    raw_noise_pa2_ = mean_dt_s_ = 0.0;
+    last_raw_pa_ = raw_noise_pa2_ = mean_dt_s_ = 0.0;
     stats_ = {};
   }
 

@@ -3,7 +3,8 @@
 // stationary user feels one acceleration pulse, a quiet cruise, and an
 // opposite deceleration pulse; integrating twice between them gives the
 // height. O(1) per sample except the pulse that starts a ride, which
-// integrates the bounded pretrigger buffer once.
+// integrates the bounded pretrigger buffer once. Optionally the barometer
+// cross-checks each ride.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -11,37 +12,19 @@
 #include <vector>
 
 #include "travkit/floors/elevator_params.hpp"
+#include "travkit/floors/elevator_ride.hpp"
 #include "travkit/floors/low_pass_filter.hpp"
+#include "travkit/floors/pressure_altitude.hpp"
+#include "travkit/floors/ride_barometer.hpp"
 #include "travkit/floors/sample_guard.hpp"
 
 namespace travkit::floors {
 
-enum class RidePhase { kIdle, kAccelerating, kCruising, kDecelerating, kSettling };
-
-/// One ride, reported on the sample that ends it.
-struct ElevatorRide {
-  double t_start_s = 0.0;  ///< [s] first pulse seen, less the smoothing delay
-  double t_end_s = 0.0;    ///< [s] deceleration pulse over, less the smoothing delay
-  double height_m = 0.0;   ///< [m] displacement, up positive, bias-corrected (zero speed at both ends)
-};
-
-/// The detector's answer for one sample.
-struct ElevatorEstimate {
-  SampleStatus status = SampleStatus::kAccepted;
-  RidePhase phase = RidePhase::kIdle;
-  double smoothed_mps2 = 0.0;  ///< [m/s^2] the smoothed acceleration less the resting value
-  double activity_mps2 = 0.0;  ///< [m/s^2] RMS of the fast part: high while walking
-  std::optional<ElevatorRide> ride;
-};
-
-/// Counts since construction or reset().
-struct ElevatorStats {
-  std::size_t accepted = 0, rejected = 0, gaps = 0, rides = 0;
-  std::size_t dropped_moving = 0;  ///< candidates ended by activity (the user walked)
-  std::size_t dropped_shape = 0;   ///< pulses too short or too long, or rides too long
-  std::size_t dropped_low = 0;     ///< complete candidates below min_ride_height_m
-};
-
+/// Barometric cross-check (optional, see RideBarometer): a ride whose
+/// barometric height disagrees with the inertial one is dropped. Feed
+/// pressure with update_pressure(), interleaved with update() in time order
+/// on the same clock; without it, or when either end of a ride has no
+/// pressure within baro_max_age_s, rides are reported unchecked.
 class ElevatorDetector {
  public:
   /// \throw travkit::Error when `params` fail validate().
@@ -50,14 +33,21 @@ class ElevatorDetector {
         guard_(params.max_gap_s, params.stuck_after_s, -params.max_abs_acceleration_mps2,
                params.max_abs_acceleration_mps2),
         smooth1_(params.smoothing_cutoff_hz), smooth2_(params.smoothing_cutoff_hz), fast_(params.activity_cutoff_hz),
-        pretrigger_(static_cast<std::size_t>(std::ceil(params.pretrigger_s * params.max_sample_rate_hz)) + 2) {}
+        pretrigger_(static_cast<std::size_t>(std::ceil(params.pretrigger_s * params.max_sample_rate_hz)) + 2),
+        barometer_(params) {}
 
+  /// Forgets every sample, both streams, and the counts.
   void reset() noexcept {
     guard_.reset();
     restart_filters();
     has_sample_ = false;
+    barometer_.reset();
     stats_ = {};
   }
+
+  /// Optional barometer sample for the cross-check: `t_s` [s] on update()'s
+  /// clock, `pressure_pa` [Pa] (see RideBarometer::update).
+  SampleStatus update_pressure(double t_s, double pressure_pa) noexcept { return barometer_.update(t_s, pressure_pa); }
 
   /// One sample: `t_s` [s], vertical acceleration `acc_z_mps2` [m/s^2] (up positive, gravity in or out).
   ElevatorEstimate update(double t_s, double acc_z_mps2) noexcept {
@@ -94,7 +84,9 @@ class ElevatorDetector {
  private:
   struct Held {
     double t_s, dt_s, raw, baseline;
+    double pressure_pa;  // the smoothed pressure at t_s, NaN when none is fresh
   };
+
 
   void step(double t, double dt, double raw, ElevatorEstimate& out) noexcept {
     if (phase_ == RidePhase::kIdle) {
@@ -107,7 +99,7 @@ class ElevatorDetector {
     const double fast = a - fast_.update(a, dt);
     activity2_ += -std::expm1(-dt / params_.activity_time_constant_s) * (fast * fast - activity2_);
     const bool moving = activity2_ > params_.max_activity_mps2 * params_.max_activity_mps2;
-    hold({t, dt, raw, baseline_});
+    hold({t, dt, raw, baseline_, barometer_.fresh_pa(t)});
 
     if (phase_ == RidePhase::kIdle) {
       if (!moving && t - warm_from_s_ >= params_.pretrigger_s && std::abs(s) > params_.pulse_threshold_mps2) start_ride(t, s);
@@ -143,7 +135,7 @@ class ElevatorDetector {
         if (along < -thr) {
           enter(RidePhase::kDecelerating, t);
         } else if (along > thr || t - pulse_from_s_ >= params_.settle_s) {
-          out.ride = finish();
+          out.ride = finish(t);
         }
         return;
       case RidePhase::kIdle: return;
@@ -170,6 +162,7 @@ class ElevatorDetector {
     velocity_ = height_ = duration_ = 0.0;
     const Held& oldest = pretrigger_[first_];
     ride_from_s_ = oldest.t_s;
+    ride_from_pa_ = oldest.pressure_pa;
     baseline_ = oldest.baseline;
     previous_a_ = oldest.raw - baseline_;
     for (std::size_t k = 1; k < held_; ++k) {
@@ -200,16 +193,27 @@ class ElevatorDetector {
 
   /// A constant bias b adds b T to the final speed and b T^2 / 2 to the
   /// height; the car is at rest at both ends, so the final speed measures b.
-  std::optional<ElevatorRide> finish() noexcept {
+  /// At `t` the settle time has passed, so the pressure has stopped moving.
+  std::optional<ElevatorRide> finish(double t) noexcept {
     phase_ = RidePhase::kIdle;
     const double height = height_ - 0.5 * velocity_ * duration_;
     if (std::abs(height) < params_.min_ride_height_m) {
       ++stats_.dropped_low;
       return std::nullopt;
     }
-    ++stats_.rides;
     const double delay = 2.0 * smooth1_.time_constant_s();
-    return ElevatorRide{std::max(ride_from_s_, trigger_s_ - delay), decel_end_s_ - delay, height};
+    ElevatorRide ride{std::max(ride_from_s_, trigger_s_ - delay), decel_end_s_ - delay, height, std::nullopt};
+    const double end_pa = barometer_.fresh_pa(t);
+    if (std::isfinite(ride_from_pa_) && std::isfinite(end_pa)) {
+      const double baro_m = height_difference_m(ride_from_pa_, end_pa);
+      ride.barometric_height_m = baro_m;
+      if (!barometer_.agrees(baro_m, height)) {
+        ++stats_.dropped_barometer;
+        return std::nullopt;
+      }
+    }
+    ++stats_.rides;
+    return ride;
   }
 
   void restart_filters() noexcept {
@@ -232,6 +236,8 @@ class ElevatorDetector {
   double start_s_ = 0.0, warm_from_s_ = 0.0, ride_from_s_ = 0.0, trigger_s_ = 0.0, pulse_from_s_ = 0.0,
          decel_end_s_ = 0.0;
   bool has_sample_ = false;
+  RideBarometer barometer_;
+  double ride_from_pa_ = std::nan("");  // [Pa] smoothed pressure where the ride's integration began
   ElevatorStats stats_;
 };
 

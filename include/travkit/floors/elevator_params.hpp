@@ -33,6 +33,16 @@ struct ElevatorParams {
   double stuck_after_s = 5.0;  ///< [s] an unchanged reading this long means a stuck sensor; may be +inf
   double max_abs_acceleration_mps2 = 80.0;  ///< [m/s^2] readings beyond +-this (8 g) are rejected
 
+  // Barometric cross-check (ElevatorDetector::update_pressure). With 10 Pa
+  // RMS at 10 Hz the smoothed pressure keeps ~4 Pa (0.33 m) of noise at
+  // each end, ~0.5 m on the height; a one-storey ride of 3-4 m then gets
+  // 1.8-2 m of tolerance, and any candidate of min_ride_height_m or more
+  // with no pressure change is refused.
+  double baro_smoothing_cutoff_hz = 0.5;  ///< [Hz] low-pass of the pressure compared at a ride's ends, in (0, 10]
+  double baro_tolerance_m = 1.0;          ///< [m] allowed barometric minus inertial height, plus the ratio below, >= 0
+  double baro_tolerance_ratio = 0.25;     ///< share of |height| added to baro_tolerance_m, in [0, 10]
+  double baro_max_age_s = 3.0;            ///< [s] pressure further than this from a ride's end is not used, in (0, 60]
+
   /// \throw travkit::Error naming the first field out of its range.
   void validate() const {
     using detail::throw_error;
@@ -67,6 +77,14 @@ struct ElevatorParams {
       throw_error("ElevatorParams: stuck_after_s = ", stuck_after_s, " must be > 0 (+inf disables it)");
     if (!(max_abs_acceleration_mps2 > 0.0) || !std::isfinite(max_abs_acceleration_mps2))
       throw_error("ElevatorParams: max_abs_acceleration_mps2 = ", max_abs_acceleration_mps2, " must be finite and > 0");
+    if (!(baro_smoothing_cutoff_hz > 0.0 && baro_smoothing_cutoff_hz <= 10.0))
+      throw_error("ElevatorParams: baro_smoothing_cutoff_hz = ", baro_smoothing_cutoff_hz, " must be in (0, 10]");
+    if (!(baro_tolerance_m >= 0.0) || !std::isfinite(baro_tolerance_m))
+      throw_error("ElevatorParams: baro_tolerance_m = ", baro_tolerance_m, " must be finite and >= 0");
+    if (!in(baro_tolerance_ratio, 0.0, 10.0))
+      throw_error("ElevatorParams: baro_tolerance_ratio = ", baro_tolerance_ratio, " must be in [0, 10]");
+    if (!(baro_max_age_s > 0.0 && baro_max_age_s <= 60.0))
+      throw_error("ElevatorParams: baro_max_age_s = ", baro_max_age_s, " must be in (0, 60] s");
   }
 };
 

@@ -54,8 +54,8 @@ struct SliceParams {
 struct SliceMapStats {
   std::size_t readings = 0;        ///< readings given
   std::size_t valid_readings = 0;  ///< in-sweep steps and a range in [range_min, range_max]
-  std::size_t points = 0;          ///< points after quantisation (= valid_readings without it)
-  std::size_t duplicates = 0;      ///< readings merged by the integer grid
+  std::size_t points = 0;          ///< points inserted: quantised slice candidates, or valid_readings without quantisation
+  std::size_t duplicates = 0;      ///< slice candidates merged by the integer grid
   CloudInsertionStats insertion;   ///< the slice's cells in the map
 };
 
@@ -115,15 +115,36 @@ class StepperSliceMapper {
   /// scanner frame (as the paper did, before any registration) and the
   /// slice is inserted into `grid` (one hit per slice cell; free cells
   /// traced from the scanner when clear_free_space).
+  ///
+  /// Only points whose map height lies within 2 grid steps of the slice are
+  /// quantised: a point farther away cannot enter the slice after moving by
+  /// less than one grid step, so the map is the same as when the whole scan
+  /// is quantised first, for a fraction of the cost (the slice is a few
+  /// percent of a room scan). `points` and `duplicates` in the stats count
+  /// that candidate set; PointQuantiser quantises whole clouds.
   /// \throw travkit::Error when T_map_sensor has a non-finite entry.
   SliceMapStats build(const std::vector<sensors::StepperReading>& readings, const Pose3d& T_map_sensor,
                       OccupancyGrid& grid) {
+    if (!T_map_sensor.matrix().allFinite()) {
+      travkit::detail::throw_error("StepperSliceMapper::build: T_map_sensor has a non-finite entry");
+    }
     SliceMapStats stats;
     stats.readings = readings.size();
     stats.valid_readings = to_points(readings.data(), readings.size());
     const std::vector<Eigen::Vector3f>* cloud = &points_;
     if (params_.quantise) {
-      quantiser_.quantise(points_);
+      // Map z of a sensor point: the third row of T_map_sensor.
+      const Eigen::Vector3f z_row = T_map_sensor.linear().row(2).cast<float>();
+      const float z0 = static_cast<float>(T_map_sensor.translation().z());
+      const float margin = static_cast<float>(2.0 / params_.scale);
+      const CloudBandParams band = params_.band();
+      const float lo = band.z_min_m - margin, hi = band.z_max_m + margin;
+      candidates_.clear();
+      for (const Eigen::Vector3f& p : points_) {
+        const float z = z_row.dot(p) + z0;
+        if (z >= lo && z <= hi) candidates_.push_back(p);
+      }
+      quantiser_.quantise(candidates_);
       stats.duplicates = quantiser_.duplicates();
       quantised_.clear();
       if (quantised_.capacity() < quantiser_.cells().size()) quantised_.reserve(quantiser_.cells().size());
@@ -137,7 +158,8 @@ class StepperSliceMapper {
 
   /// Scanner-frame points of the last to_points() or build(), before quantisation.
   [[nodiscard]] const std::vector<Eigen::Vector3f>& converted() const noexcept { return points_; }
-  /// The cloud the last build() inserted: quantised when that is on, else converted().
+  /// The cloud the last build() inserted: the quantised slice candidates
+  /// when quantising, else converted().
   [[nodiscard]] const std::vector<Eigen::Vector3f>& points() const noexcept {
     return params_.quantise ? quantised_ : points_;
   }
@@ -149,6 +171,7 @@ class StepperSliceMapper {
   CloudBandInserter inserter_;
   std::vector<float> sin_theta_, cos_theta_, cos_phi_, sin_phi_;
   std::vector<Eigen::Vector3f> points_;
+  std::vector<Eigen::Vector3f> candidates_;
   std::vector<Eigen::Vector3f> quantised_;
 };
 

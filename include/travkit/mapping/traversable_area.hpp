@@ -3,6 +3,7 @@
 // Sec. IV-D, Table IV "traversable square meters"): occupied cells are
 // inflated by the robot radius and the free, unblocked cells reachable from
 // the robot's cell are counted.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -16,6 +17,65 @@
 
 namespace travkit::mapping {
 
+/// The one obstacle-inflation rule of travkit's maps (the traversable area
+/// here, exploration's passability map): a cell is blocked when the centre
+/// of an occupied cell lies within the robot radius of its centre, with a
+/// relative tolerance of 1e-9 so a radius that is an exact multiple of the
+/// resolution includes that ring despite rounding. Applied by stamping a
+/// disc of integer offsets around every occupied cell: exact for
+/// centre-to-centre distances and O(occupied * disc), cheaper than a
+/// distance transform until radii reach many tens of cells. Cells outside
+/// the grid are never occupied, so the border does not inflate. The disc is
+/// kept between calls and rebuilt only when the radius or the grid's size
+/// changes.
+class ObstacleInflation {
+ public:
+  /// Calls `block(i, j)` for every cell of a width x height grid within
+  /// `radius_cells` [cells] (finite, >= 0) of a cell for which
+  /// `occupied(i, j)` holds; a cell may be blocked more than once.
+  template <class IsOccupied, class Block>
+  void apply(int width, int height, double radius_cells, IsOccupied&& occupied, Block&& block) {
+    build_disc(radius_cells, width, height);
+    for (int j = 0; j < height; ++j) {
+      for (int i = 0; i < width; ++i) {
+        if (!occupied(i, j)) continue;
+        for (const Eigen::Vector2i& d : disc_) {
+          const int bi = i + d.x(), bj = j + d.y();
+          if (bi >= 0 && bj >= 0 && bi < width && bj < height) block(bi, bj);
+        }
+      }
+    }
+  }
+
+  /// Offsets (di, dj) of the last apply(): di^2 + dj^2 <= radius_cells^2.
+  [[nodiscard]] const std::vector<Eigen::Vector2i>& disc() const noexcept { return disc_; }
+
+ private:
+  /// Offsets beyond the grid's extent can reach no cell, so each axis stops
+  /// there: a huge radius then costs at most the grid, and the squares below
+  /// are taken in double so they cannot overflow int.
+  void build_disc(double radius_cells, int width, int height) {
+    if (radius_cells == disc_radius_cells_ && width == disc_width_ && height == disc_height_) return;
+    disc_radius_cells_ = radius_cells;
+    disc_width_ = width;
+    disc_height_ = height;
+    disc_.clear();
+    const double r2 = radius_cells * radius_cells * (1.0 + 1e-9);
+    const double reach = std::floor(radius_cells * (1.0 + 1e-9));
+    const int reach_i = static_cast<int>(std::min(reach, double(std::max(width - 1, 0))));
+    const int reach_j = static_cast<int>(std::min(reach, double(std::max(height - 1, 0))));
+    for (int dj = -reach_j; dj <= reach_j; ++dj) {
+      for (int di = -reach_i; di <= reach_i; ++di) {
+        if (double(di) * double(di) + double(dj) * double(dj) <= r2) disc_.emplace_back(di, dj);
+      }
+    }
+  }
+
+  std::vector<Eigen::Vector2i> disc_;
+  double disc_radius_cells_ = -1.0;
+  int disc_width_ = -1, disc_height_ = -1;
+};
+
 /// What one traversable-area query found.
 struct TraversableResult {
   double area_m2 = 0.0;          ///< [m^2] cells * resolution^2
@@ -27,15 +87,9 @@ struct TraversableResult {
 /// queries on grids of the same (or smaller) size allocate nothing.
 ///
 /// Rules:
-/// - Inflation: cell c is blocked when the centre of some occupied cell lies
-///   within robot_radius_m of c's centre (distance <= radius, with a relative
-///   tolerance of 1e-9 so a radius that is an exact multiple of the
-///   resolution includes that ring despite rounding). It is done by stamping
-///   a precomputed disc of integer offsets around every occupied cell:
-///   O(occupied * disc) and exact for centre-to-centre distances, which is
-///   all the rule asks for; a distance transform would only pay off for radii
-///   of many tens of cells. Distances are measured in the grid frame, so the
-///   origin's yaw does not matter. Cells outside the grid are neither
+/// - Inflation: ObstacleInflation's rule with robot_radius_m (distance <=
+///   radius, centre to centre). Distances are measured in the grid frame, so
+///   the origin's yaw does not matter. Cells outside the grid are neither
 ///   occupied nor traversable: the border itself does not inflate.
 /// - Unknown cells (never observed or between the thresholds) are not
 ///   traversable and do not inflate: an unseen cell is not evidence of an
@@ -71,16 +125,10 @@ class TraversableAreaSolver {
       }
     }
     if (robot_radius_m > 0.0) {
-      build_disc(robot_radius_m / grid.resolution());
-      for (int j = 0; j < h; ++j) {
-        for (int i = 0; i < w; ++i) {
-          if (grid.state(i, j) != CellState::kOccupied) continue;
-          for (const Eigen::Vector2i& d : disc_) {
-            const int bi = i + d.x(), bj = j + d.y();
-            if (grid.contains(bi, bj)) open_[index(bi, bj, w)] = 0;
-          }
-        }
-      }
+      inflation_.apply(
+          w, h, robot_radius_m / grid.resolution(),
+          [&](int i, int j) { return grid.state(i, j) == CellState::kOccupied; },
+          [&](int i, int j) { open_[index(i, j, w)] = 0; });
     }
     const std::size_t start = index(robot->x(), robot->y(), w);
     if (open_[start] == 0) return result;
@@ -121,25 +169,9 @@ class TraversableAreaSolver {
     return std::size_t(j) * std::size_t(w) + std::size_t(i);
   }
 
-  /// Offsets (di, dj) with di^2 + dj^2 <= radius_cells^2; rebuilt only when
-  /// the radius in cells changes.
-  void build_disc(double radius_cells) {
-    if (radius_cells == disc_radius_cells_) return;
-    disc_radius_cells_ = radius_cells;
-    disc_.clear();
-    const double r2 = radius_cells * radius_cells * (1.0 + 1e-9);
-    const int reach = static_cast<int>(std::floor(radius_cells * (1.0 + 1e-9)));
-    for (int dj = -reach; dj <= reach; ++dj) {
-      for (int di = -reach; di <= reach; ++di) {
-        if (double(di * di + dj * dj) <= r2) disc_.emplace_back(di, dj);
-      }
-    }
-  }
-
   std::vector<std::uint8_t> open_;
   std::vector<std::size_t> queue_;
-  std::vector<Eigen::Vector2i> disc_;
-  double disc_radius_cells_ = -1.0;
+  ObstacleInflation inflation_;
 };
 
 /// Convenience wrapper: one query with fresh buffers (allocates). Use a

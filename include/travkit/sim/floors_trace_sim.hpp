@@ -159,8 +159,10 @@ inline void ride_state(const MotionSegment& s, double tau, double& z, double& a)
 
 }  // namespace detail
 
-/// [s] how long the stairs between two levels take under `spec`.
+/// [s] how long the stairs between two levels take under `spec`; 0 for
+/// from == to (no flight, so no landing either).
 [[nodiscard]] inline double stairs_duration_s(const FloorsTraceSpec& spec, int from, int to) {
+  if (from == to) return 0.0;
   const double rate = to > from ? spec.climb_rate_mps : spec.descent_rate_mps;
   const int storeys = std::abs(to - from);
   const double height = std::abs(spec.level_heights_m[std::size_t(to)] - spec.level_heights_m[std::size_t(from)]);

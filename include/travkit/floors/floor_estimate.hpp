@@ -1,0 +1,50 @@
+#pragma once
+// What the barometric floor estimator reports per sample: its state, the
+// current floor, the changes of floor it found, and its counts. Kept apart
+// from the estimator so consumers of floor events need not see how they are
+// found.
+#include <cstddef>
+#include <optional>
+
+#include "travkit/floors/sample_guard.hpp"
+
+namespace travkit::floors {
+
+/// The state of Algorithm 1, plus the warm-up before it can tell.
+enum class FloorState {
+  kUnknown,   ///< the window is not yet full (start, or after a gap or a stuck sensor): no floor yet
+  kOnFloor,   ///< window variance below thresh1: on a floor, `floor` is set
+  kOnStairs,  ///< window variance above thresh1: between floors, no floor
+};
+
+/// A change of floor, reported on the sample that ends it.
+struct FloorTransition {
+  double t_start_s = 0.0;        ///< [s] when the stairs were detected (after a gap: the last sample before it)
+  double t_end_s = 0.0;          ///< [s] when the user was found on a floor again
+  int from_floor = 0;            ///< floor id before
+  int to_floor = 0;              ///< floor id after; never equal to from_floor
+  bool new_floor = false;        ///< true: to_floor was created by this transition (NewGM); false: a revisit
+  bool after_gap = false;        ///< the data had a gap or a stuck sensor in between: the cause is unknown
+  double height_change_m = 0.0;  ///< [m] up is positive: hypsometric height between the two floors' means
+};
+
+/// The estimator's answer for one sample.
+struct FloorEstimate {
+  SampleStatus status = SampleStatus::kAccepted;  ///< what was done with the sample (see SampleStatus)
+  FloorState state = FloorState::kUnknown;        ///< after this sample
+  std::optional<int> floor;                       ///< current floor id; none on stairs or while unknown
+  double filtered_pa = 0.0;                       ///< [Pa] p_filt, the low-passed pressure; NaN before any sample
+  double variance_pa2 = 0.0;                      ///< [Pa^2] variance of the 10 s window
+  std::optional<FloorTransition> transition;      ///< set on the sample that ends a change of floor
+};
+
+/// Counts since construction or reset().
+struct FloorEstimatorStats {
+  std::size_t accepted = 0, rejected_not_finite = 0, rejected_out_of_range = 0, rejected_time = 0, stuck = 0;
+  std::size_t gaps = 0;                   ///< restarts after a gap or a stuck sensor
+  std::size_t transitions = 0;            ///< FloorTransition events reported
+  std::size_t returns_to_same_floor = 0;  ///< stairs episodes that ended on the floor they began on (no event)
+  std::size_t floors_refused = 0;         ///< new floors not created because max_floors were kept
+};
+
+}  // namespace travkit::floors

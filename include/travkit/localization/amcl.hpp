@@ -1,0 +1,321 @@
+#pragma once
+// Adaptive Monte-Carlo localisation on a 2D occupancy grid: odometry motion
+// model, likelihood-field sensor model, KLD-sampling particle count,
+// low-variance resampling and augmented-MCL random particles for recovery
+// (Probabilistic Robotics, Tables 4.4, 5.6, 6.3, 8.3, 8.4).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include "travkit/core/angles.hpp"
+#include "travkit/core/error.hpp"
+#include "travkit/core/laser_scan.hpp"
+#include "travkit/core/pose.hpp"
+#include "travkit/localization/amcl_params.hpp"
+#include "travkit/localization/likelihood_field.hpp"
+#include "travkit/localization/motion_model_differential.hpp"
+#include "travkit/localization/motion_model_omni.hpp"
+#include "travkit/localization/particle.hpp"
+#include "travkit/localization/particle_kld.hpp"
+#include "travkit/localization/particle_resampling.hpp"
+#include "travkit/localization/particle_rng.hpp"
+#include "travkit/localization/pose2_estimate.hpp"
+#include "travkit/mapping/occupancy_grid.hpp"
+
+namespace travkit::localization {
+
+/// What the last filter update did.
+struct AmclUpdateStats {
+  std::size_t particles = 0;         ///< particles after resampling
+  std::size_t beams_used = 0;        ///< beams scored per particle
+  std::size_t kld_bins = 0;          ///< histogram bins the resampled set occupied
+  std::size_t random_particles = 0;  ///< particles drawn over free space (augmented MCL)
+  double effective_particles = 0.0;  ///< 1 / sum w^2 before resampling
+  double w_avg = 0.0;   ///< [1/m] mean per-beam likelihood, exp(log p(z | x) / beams), over the particles
+  double w_slow = 0.0;  ///< [1/m] its long-term average (alpha_slow)
+  double w_fast = 0.0;  ///< [1/m] its short-term average (alpha_fast)
+};
+
+/// The filter. update() takes the odometry pose (the robot's base in the
+/// odometry frame), a scan and the sensor's pose on the robot, and runs
+/// when odometry moved update_min_distance_m or turned update_min_angle_rad
+/// since the last run (or after an initialise or force_update()):
+/// 1. motion: each particle moves by a noisy draw of the odometry increment;
+/// 2. sensor: log w = sum over the selected beams of log p(z) (likelihood field);
+/// 3. estimate: weighted mean pose (circular mean of yaw) and covariance,
+///    yaw differences wrapped;
+/// 4. recovery: w_avg is the weight-averaged per-beam likelihood
+///    exp(log p(z | x) / beams), the geometric mean over beams, so it does
+///    not swing by orders of magnitude with the number of beams as the
+///    full product would; w_slow and w_fast follow it, and each new
+///    particle is drawn uniformly over free space with probability
+///    max(0, 1 - w_fast / w_slow);
+/// 5. resampling: the count n = clamp(KLD bound of the bins occupied by a
+///    resample of the current size and by the random particles, min, max),
+///    then low-variance selection of n minus the random particles.
+/// The buffers are sized for max_particles at construction; after the
+/// first scan sets the end-point buffer, an update allocates nothing.
+class Amcl {
+ public:
+  /// Keeps no reference to `map`: the likelihood field and the list of
+  /// free cells are built from it here.
+  /// \throw travkit::Error when params fail validate().
+  Amcl(const mapping::OccupancyGrid& map, const AmclParams& params, std::uint64_t seed)
+      : params_((params.validate(), params)), field_(map, params.likelihood), rng_(seed),
+        bins_(2 * params.max_particles, params.bin_xy_m, params.bin_yaw_rad), resolution_(map.resolution()),
+        width_(map.width()), origin_(map.origin()) {
+    for (int j = 0; j < map.height(); ++j) {
+      for (int i = 0; i < map.width(); ++i) {
+        if (map.state(i, j) == mapping::CellState::kFree) {
+          free_cells_.push_back(std::uint32_t(j) * std::uint32_t(map.width()) + std::uint32_t(i));
+        }
+      }
+    }
+    particles_.reserve(params.max_particles);
+    next_.reserve(params.max_particles);
+    log_w_.reserve(params.max_particles);
+    weights_.reserve(params.max_particles);
+    indices_.reserve(params.max_particles);
+  }
+
+  /// max_particles particles drawn from N(mean, covariance), covariance over
+  /// (x [m], y [m], yaw [rad]).
+  /// \throw travkit::Error unless mean is finite and covariance finite,
+  ///        symmetric and positive semi-definite.
+  void initialize(const Pose2& mean, const Eigen::Matrix3d& covariance) {
+    using travkit::detail::throw_error;
+    if (!(std::isfinite(mean.x) && std::isfinite(mean.y) && std::isfinite(mean.yaw))) {
+      throw_error("Amcl::initialize: the mean pose must be finite");
+    }
+    if (!covariance.allFinite() || !covariance.isApprox(covariance.transpose(), 1e-9)) {
+      throw_error("Amcl::initialize: the covariance must be finite and symmetric");
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+    if (eigen.eigenvalues().minCoeff() < -1e-12 * std::max(1.0, eigen.eigenvalues().maxCoeff())) {
+      throw_error("Amcl::initialize: the covariance must be positive semi-definite");
+    }
+    const Eigen::Matrix3d root =
+        eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    particles_.resize(params_.max_particles);
+    for (Particle& p : particles_) {
+      const Eigen::Vector3d d = root * Eigen::Vector3d(rng_.normal(), rng_.normal(), rng_.normal());
+      p = {{mean.x + d.x(), mean.y + d.y(), wrap_to_pi(mean.yaw + d.z())}, 1.0 / double(particles_.size())};
+    }
+    start();
+  }
+
+  /// Global localisation: max_particles particles over the map's free
+  /// cells, uniform in yaw. Stratified rather than independent draws:
+  /// free cells are taken systematically (every free_cells / n-th in
+  /// row-major order from a random offset, at a random point of the cell)
+  /// and yaws follow the golden-ratio sequence from a random start, so no
+  /// large region of pose space is left without a particle, as independent
+  /// uniform draws leave by chance.
+  /// \throw travkit::Error when the map has no free cell.
+  void initialize_global() {
+    if (free_cells_.empty()) travkit::detail::throw_error("Amcl::initialize_global: the map has no free cell");
+    particles_.resize(params_.max_particles);
+    const double n = double(particles_.size());
+    const double stride = double(free_cells_.size()) / n;
+    const double offset = rng_.uniform() * stride;
+    constexpr double kGolden = 0.6180339887498949;
+    double yaw_fraction = rng_.uniform();
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+      const auto c = std::min(free_cells_.size() - 1, static_cast<std::size_t>(offset + double(k) * stride));
+      yaw_fraction += kGolden;
+      yaw_fraction -= std::floor(yaw_fraction);
+      particles_[k] = {free_pose(free_cells_[c], kPi<double> * (2.0 * yaw_fraction - 1.0)), 1.0 / n};
+    }
+    start();
+  }
+
+  /// Runs the next update() whatever the motion since the last one.
+  void force_update() noexcept { force_ = true; }
+
+  /// One step with the odometry pose `odometry` (base in the odometry
+  /// frame) and `scan`, taken by the sensor at T_base_sensor on the robot.
+  /// Returns true when the filter ran (see the class comment); false when
+  /// the motion was below the thresholds or the filter is not initialised.
+  bool update(const Pose2& odometry, const LaserScan& scan, const Pose2& T_base_sensor) {
+    if (particles_.empty()) return false;
+    if (!has_odometry_) {
+      odometry_last_ = odometry;
+      has_odometry_ = true;
+    }
+    const Pose2 delta = odometry_last_.inverse() * odometry;
+    const bool moved = std::hypot(delta.x, delta.y) >= params_.update_min_distance_m ||
+                       std::abs(delta.yaw) >= params_.update_min_angle_rad;
+    if (!moved && !force_) return false;
+    move(odometry);
+    stats_ = AmclUpdateStats{};
+    field_.endpoints(scan, T_base_sensor, endpoints_);
+    stats_.beams_used = endpoints_.size();
+    if (endpoints_.empty()) {  // nothing to weigh the particles with: motion only
+      compute_estimate(scan.stamp);
+      stats_.particles = particles_.size();
+      return true;
+    }
+    weigh();
+    compute_estimate(scan.stamp);
+    resample();
+    return true;
+  }
+
+  /// The weighted mean pose and covariance of the last update (of the
+  /// initial particles before one), stamped with the scan's stamp.
+  [[nodiscard]] const Pose2Estimate& estimate() const noexcept { return estimate_; }
+  [[nodiscard]] const std::vector<Particle>& particles() const noexcept { return particles_; }
+  [[nodiscard]] const AmclUpdateStats& last_update() const noexcept { return stats_; }
+  [[nodiscard]] const LikelihoodField& likelihood_field() const noexcept { return field_; }
+  [[nodiscard]] const AmclParams& params() const noexcept { return params_; }
+  [[nodiscard]] std::size_t free_cell_count() const noexcept { return free_cells_.size(); }
+
+ private:
+  void start() {
+    force_ = true;
+    has_odometry_ = false;  // the next odometry pose is where these particles are
+    w_slow_ = w_fast_ = 0.0;
+    compute_estimate(estimate_.stamp);
+  }
+
+  void move(const Pose2& odometry) {
+    if (params_.motion_model == MotionModel::kDifferential) {
+      const DifferentialMotion motion(params_.odometry_noise, odometry_last_, odometry);
+      for (Particle& p : particles_) p.pose = motion.sample(p.pose, rng_);
+    } else {
+      const OmniMotion motion(params_.odometry_noise, odometry_last_, odometry);
+      for (Particle& p : particles_) p.pose = motion.sample(p.pose, rng_);
+    }
+    odometry_last_ = odometry;
+    force_ = false;
+  }
+
+  void weigh() {
+    const std::size_t n = particles_.size();
+    log_w_.resize(n);
+    double best = -1e300;
+    for (std::size_t i = 0; i < n; ++i) {
+      log_w_[i] = field_.log_likelihood(particles_[i].pose, endpoints_);
+      best = std::max(best, log_w_[i]);
+    }
+    weights_.resize(n);
+    const double inv_beams = 1.0 / double(endpoints_.size());
+    const double gamma = params_.likelihood.beam_exponent;
+    double total = 0.0, w_avg = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      w_avg += particles_[i].weight * std::exp(log_w_[i] * inv_beams);
+      weights_[i] = particles_[i].weight * std::exp(gamma * (log_w_[i] - best));
+      total += weights_[i];
+    }
+    double sum_sq = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      weights_[i] /= total;
+      particles_[i].weight = weights_[i];
+      sum_sq += weights_[i] * weights_[i];
+    }
+    stats_.effective_particles = 1.0 / sum_sq;
+    w_slow_ = w_slow_ == 0.0 ? w_avg : w_slow_ + params_.alpha_slow * (w_avg - w_slow_);
+    w_fast_ = w_fast_ == 0.0 ? w_avg : w_fast_ + params_.alpha_fast * (w_avg - w_fast_);
+    stats_.w_avg = w_avg;
+    stats_.w_slow = w_slow_;
+    stats_.w_fast = w_fast_;
+  }
+
+  void resample() {
+    // KLD: the bins of a resample at the current size give the count.
+    low_variance_select(weights_, particles_.size(), rng_.uniform(), indices_);
+    bins_.clear();
+    for (const std::uint32_t i : indices_) bins_.add(particles_[i].pose);
+    std::size_t n = kld_count();
+    // Augmented MCL: random particles are counted in the bins too, as every
+    // sample is in KLD-sampling, so a spread of random particles raises
+    // the count (to max_particles when more than a few percent are random).
+    double p_random = 0.0;
+    if (params_.alpha_fast > 0.0 && w_slow_ > 0.0) p_random = std::max(0.0, 1.0 - w_fast_ / w_slow_);
+    next_.clear();
+    const double u = rng_.uniform();
+    while (p_random > 0.0) {
+      const auto target = std::min(n, static_cast<std::size_t>(p_random * double(n) + u));
+      while (next_.size() < target) {
+        next_.push_back({random_free_pose(), 0.0});
+        bins_.add(next_.back().pose);
+      }
+      const std::size_t grown = std::max(n, kld_count());
+      if (grown == n) break;
+      n = grown;
+    }
+    stats_.kld_bins = bins_.count();
+    const std::size_t n_random = next_.size();
+    low_variance_select(weights_, n - n_random, rng_.uniform(), indices_);
+    for (const std::uint32_t i : indices_) next_.push_back({particles_[i].pose, 0.0});
+    const double w = 1.0 / double(n);
+    for (Particle& p : next_) p.weight = w;
+    particles_.swap(next_);
+    stats_.particles = n;
+    stats_.random_particles = n_random;
+  }
+
+  /// clamp(KLD bound of the bins counted so far, min_particles, max_particles).
+  [[nodiscard]] std::size_t kld_count() const noexcept {
+    const double bound = std::ceil(kld_particle_bound(bins_.count(), params_.kld_err, params_.kld_z));
+    return std::clamp(static_cast<std::size_t>(std::min(bound, double(params_.max_particles))), params_.min_particles,
+                      params_.max_particles);
+  }
+
+  void compute_estimate(double stamp) {
+    double sx = 0.0, sy = 0.0, sc = 0.0, ss = 0.0, total = 0.0;
+    for (const Particle& p : particles_) {
+      sx += p.weight * p.pose.x;
+      sy += p.weight * p.pose.y;
+      sc += p.weight * std::cos(p.pose.yaw);
+      ss += p.weight * std::sin(p.pose.yaw);
+      total += p.weight;
+    }
+    const Pose2 mean{sx / total, sy / total, std::atan2(ss, sc)};
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const Particle& p : particles_) {
+      const Eigen::Vector3d d(p.pose.x - mean.x, p.pose.y - mean.y, angle_difference(p.pose.yaw, mean.yaw));
+      cov.noalias() += (p.weight / total) * (d * d.transpose());
+    }
+    estimate_ = {stamp, mean, cov};
+  }
+
+  /// A random point of free cell `c` with heading `yaw`.
+  Pose2 free_pose(std::uint32_t c, double yaw) noexcept {
+    const double i = double(c % std::uint32_t(width_)) + rng_.uniform();
+    const double j = double(c / std::uint32_t(width_)) + rng_.uniform();
+    const Eigen::Vector2d p = origin_.transform(Eigen::Vector2d(i * resolution_, j * resolution_));
+    return {p.x(), p.y(), yaw};
+  }
+
+  Pose2 random_free_pose() noexcept {
+    const std::uint32_t c = free_cells_[rng_.below(static_cast<std::uint32_t>(free_cells_.size()))];
+    return free_pose(c, rng_.uniform(-kPi<double>, kPi<double>));
+  }
+
+  AmclParams params_;
+  LikelihoodField field_;
+  ParticleRng rng_;
+  KldBins bins_;
+  double resolution_;
+  int width_;
+  Pose2 origin_;
+  std::vector<std::uint32_t> free_cells_;
+  std::vector<Particle> particles_, next_;
+  std::vector<double> log_w_, weights_;
+  std::vector<std::uint32_t> indices_;
+  std::vector<BeamEndpoint> endpoints_;
+  Pose2 odometry_last_;
+  bool has_odometry_ = false;
+  bool force_ = false;
+  double w_slow_ = 0.0, w_fast_ = 0.0;
+  AmclUpdateStats stats_;
+  Pose2Estimate estimate_{0.0, Pose2{}, Eigen::Matrix3d::Zero()};
+};
+
+}  // namespace travkit::localization
