@@ -102,3 +102,11 @@ TEST_CASE("size must be odd and at most 15", "[exploration][median]") {
   CHECK_THROWS_WITH(MedianFilter(17), Catch::Contains("size"));
   CHECK_NOTHROW(MedianFilter(15));
 }
+
+TEST_CASE("filtering in place or into another geometry is refused", "[exploration][median]") {
+  ClassifiedGrid grid = grid_from({"...", "...", "..."});
+  MedianFilter filter;
+  CHECK_THROWS_WITH(filter.apply(grid, grid), Catch::Contains("different grids"));
+  ClassifiedGrid small = grid_from({".."});
+  CHECK_THROWS_WITH(filter.apply(grid, travkit::exploration::CellWindow::whole(3, 3), small), Catch::Contains("geometry"));
+}

@@ -66,8 +66,12 @@ class MedianFilter {
   [[nodiscard]] int size() const noexcept { return size_; }
   [[nodiscard]] int radius() const noexcept { return size_ / 2; }
 
-  /// Filters the whole grid; `out` takes in's geometry.
+  /// Filters the whole grid; `out` takes in's geometry. `out` must be
+  /// another grid than `in`: the filter reads neighbours it has already
+  /// written otherwise.
+  /// \throw travkit::Error when `in` and `out` are the same grid.
   void apply(const ClassifiedGrid& in, ClassifiedGrid& out) {
+    if (&in == &out) travkit::detail::throw_error("MedianFilter::apply: in and out must be different grids");
     if (!out.same_geometry(in)) out.reset(in.width(), in.height(), in.resolution(), in.origin());
     apply(in, CellWindow::whole(in.width(), in.height()), out);
   }
@@ -75,8 +79,13 @@ class MedianFilter {
   /// Writes the filtered cells of `window` (clipped) into `out`, reading the
   /// input up to radius() cells around it: after the input changed in a
   /// window W, apply(in, W.grown(radius()), out) brings `out` up to date.
-  /// Precondition: out.same_geometry(in).
+  /// \throw travkit::Error unless out.same_geometry(in) and out is not in.
   void apply(const ClassifiedGrid& in, const CellWindow& window, ClassifiedGrid& out) {
+    if (&in == &out) travkit::detail::throw_error("MedianFilter::apply: in and out must be different grids");
+    if (!out.same_geometry(in)) {
+      travkit::detail::throw_error("MedianFilter::apply: out grid ", out.width(), " x ", out.height(),
+                                   " must have the input's geometry, ", in.width(), " x ", in.height());
+    }
     if (size_ == 3) {
       run<std::uint8_t, 4, 3>(in, window, out);  // 9 cells: both counts fit in one byte
     } else {
