@@ -19,6 +19,8 @@ travkit_add_example(sales_floor_layers sales_floor_layers.cpp)
 travkit_add_example(stepper_slice stepper_slice.cpp)
 travkit_add_example(floor_log floor_log.cpp)
 travkit_add_example(auto_mapping auto_mapping.cpp)
+travkit_add_example(map_from_log map_from_log.cpp)
+travkit_add_example(amcl_log amcl_log.cpp)
 
 # `cmake --build . --target examples` builds every example (used by scripts/demo).
 get_property(_travkit_examples GLOBAL PROPERTY TRAVKIT_EXAMPLES)

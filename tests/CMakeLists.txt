@@ -26,7 +26,8 @@ file(GLOB_RECURSE TRAVKIT_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/floors/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/exploration/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/localization/*.cpp)
 
 add_executable(travkit_tests ${TRAVKIT_TEST_SOURCES} test_all_headers.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)

@@ -7,6 +7,7 @@
 #include "travkit/exploration/exploration.hpp"
 #include "travkit/floors/floors.hpp"
 #include "travkit/io/io.hpp"
+#include "travkit/localization/localization.hpp"
 #include "travkit/mapping/mapping.hpp"
 #include "travkit/pff/pff.hpp"
 #include "travkit/sensors/sensors.hpp"

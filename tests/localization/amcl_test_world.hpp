@@ -36,11 +36,12 @@ using travkit::mapping::OccupancyGrid;
 constexpr double kPi = travkit::kPi<double>;
 inline double deg_to_rad_d(double d) { return travkit::deg_to_rad(d); }
 
-/// A 360 deg, 1 deg, 12 m LiDAR at 0.25 m with 2 cm range noise.
+/// A 360 deg, 1 deg, 25 m LiDAR (the range of an RPLIDAR A3) at 0.25 m; the
+/// tests add 2 cm range noise.
 inline travkit::sensors::Lidar2dParams lidar() {
   travkit::sensors::Lidar2dParams p;  // 360 beams from -pi
   p.range_min_m = 0.1f;
-  p.range_max_m = 12.0f;
+  p.range_max_m = 25.0f;
   p.mount_height_m = 0.25f;
   return p;
 }

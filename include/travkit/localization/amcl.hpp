@@ -20,7 +20,6 @@
 #include "travkit/localization/likelihood_field.hpp"
 #include "travkit/localization/motion_model_differential.hpp"
 #include "travkit/localization/motion_model_omni.hpp"
-#include "travkit/localization/particle.hpp"
 #include "travkit/localization/particle_kld.hpp"
 #include "travkit/localization/particle_resampling.hpp"
 #include "travkit/localization/particle_rng.hpp"
@@ -28,6 +27,13 @@
 #include "travkit/mapping/occupancy_grid.hpp"
 
 namespace travkit::localization {
+
+/// A pose hypothesis of the robot's base in the map frame and its
+/// importance weight (the set's weights sum to 1).
+struct Particle {
+  Pose2 pose;
+  double weight = 0.0;
+};
 
 /// What the last filter update did.
 struct AmclUpdateStats {
@@ -54,7 +60,7 @@ struct AmclUpdateStats {
 ///    not swing by orders of magnitude with the number of beams as the
 ///    full product would; w_slow and w_fast follow it, and each new
 ///    particle is drawn uniformly over free space with probability
-///    max(0, 1 - w_fast / w_slow);
+///    p = max(0, 1 - w_fast / w_slow) when p > recovery_min_p;
 /// 5. resampling: the count n = clamp(KLD bound of the bins occupied by a
 ///    resample of the current size and by the random particles, min, max),
 ///    then low-variance selection of n minus the random particles.
@@ -237,6 +243,7 @@ class Amcl {
     // the count (to max_particles when more than a few percent are random).
     double p_random = 0.0;
     if (params_.alpha_fast > 0.0 && w_slow_ > 0.0) p_random = std::max(0.0, 1.0 - w_fast_ / w_slow_);
+    if (p_random <= params_.recovery_min_p) p_random = 0.0;
     next_.clear();
     const double u = rng_.uniform();
     while (p_random > 0.0) {

@@ -25,6 +25,11 @@ struct AmclParams {
   // Recovery (augmented MCL, Probabilistic Robotics Table 8.3).
   double alpha_slow = 0.001;  ///< decay of the long-term average likelihood, in [0, 1)
   double alpha_fast = 0.1;    ///< decay of the short-term average, in [0, 1); 0 = no random particles
+  /// Random particles are drawn only when p = 1 - w_fast / w_slow exceeds
+  /// this, in [0, 1). The book's 0 lets the everyday jitter of w_fast around
+  /// w_slow (p ~ 0.001) seed single random particles that, on a large map
+  /// with look-alike places (corridors), can grow into a wrong mode.
+  double recovery_min_p = 0.05;
 
   // When to update.
   double update_min_distance_m = 0.2;          ///< [m] odometry travel that triggers an update, >= 0
@@ -52,6 +57,9 @@ struct AmclParams {
     positive(bin_yaw_rad, "bin_yaw_rad");
     if (!(alpha_slow >= 0.0 && alpha_slow < 1.0)) throw_error("AmclParams.alpha_slow = ", alpha_slow, " must be in [0, 1)");
     if (!(alpha_fast >= 0.0 && alpha_fast < 1.0)) throw_error("AmclParams.alpha_fast = ", alpha_fast, " must be in [0, 1)");
+    if (!(recovery_min_p >= 0.0 && recovery_min_p < 1.0)) {
+      throw_error("AmclParams.recovery_min_p = ", recovery_min_p, " must be in [0, 1)");
+    }
     if (alpha_fast > 0.0 && !(alpha_fast > alpha_slow)) {
       throw_error("AmclParams.alpha_fast = ", alpha_fast, " must be > alpha_slow = ", alpha_slow, " (or 0)");
     }

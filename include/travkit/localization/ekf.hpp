@@ -160,9 +160,12 @@ class Ekf {
     const Eigen::Matrix<double, N, M> K = llt.solve(PHt.transpose()).transpose();
     State x = x_ + K * result.innovation;
     if constexpr (detail::has_normalize<Model, State>::value) model.normalize(x);
-    Covariance A = -K * H;
-    A.diagonal().array() += 1.0;
-    Covariance P = A * P_ * A.transpose() + K * R * K.transpose();
+    // Joseph's form evaluated as (A P) - ((A P) H^T - K R) K^T with
+    // A P = P - K (H P): the same expression reassociated, O(N^2 M) not O(N^3).
+    Covariance P;
+    P.noalias() = P_ - K * PHt.transpose();
+    const Eigen::Matrix<double, N, M> APHt_minus_KR = P * H.transpose() - K * R;
+    P.noalias() -= APHt_minus_KR * K.transpose();
     P = 0.5 * (P + P.transpose()).eval();
     if (!x.allFinite() || !P.allFinite()) return reject_update(result, EkfStatus::kRejectedNonFinite);
     x_ = x;

@@ -27,13 +27,13 @@ struct LikelihoodFieldParams {
   double max_distance_m = 2.0;  ///< [m] distance-transform cap: farther end points (and those off the map) count as this far, > 0
   double max_range_m = 30.0;    ///< [m] readings at or beyond min(this, scan.range_max) are "no return" and skipped, > 0
   int max_beams = 60;           ///< beams used per scan, spread evenly over it; 0 uses all
-  /// Exponent of each beam's p(z) in the product over a scan, in (0, 1]. The
-  /// beams of one scan are not independent (one map error or unmapped
-  /// object shows in neighbouring beams alike), and the full product lets a
-  /// single scan collapse the particle set onto whichever particle happens
-  /// to fit best; below 1 the product is flattened as if fewer beams were
-  /// independent. 1 is Table 6.3's plain product.
-  double beam_exponent = 1.0;
+  /// Exponent of each beam's p(z) in a particle's weight (Amcl applies it),
+  /// in (0, 1]. The beams of one scan are not independent (one map error or
+  /// unmapped object shows in neighbouring beams alike), and the full
+  /// product lets a single scan collapse the particle set onto whichever
+  /// particle happens to fit best, which makes global localisation fail;
+  /// 0.2 weighs 60 beams as if 12 were independent. 1 is Table 6.3's product.
+  double beam_exponent = 0.2;
 
   /// \throw travkit::Error naming the first field out of range, or when
   ///        z_hit + z_rand is not in (0, 1].

@@ -1,0 +1,180 @@
+// AMCL on the simulated sales floor (17 m x 12 m at 5 cm): one full filter
+// update (motion, 60-beam likelihood field, KLD count, low-variance
+// resampling) for 1k and 10k particles; the exact distance transform up to
+// 4000^2 cells against a naive windowed search in the same binary; and
+// low-variance resampling against multinomial resampling by binary search.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "travkit/localization/amcl.hpp"
+#include "travkit/localization/distance_transform.hpp"
+#include "travkit/localization/particle_resampling.hpp"
+#include "travkit/localization/particle_rng.hpp"
+#include "travkit/sensors/lidar2d.hpp"
+#include "travkit/sim/ground_truth_grid.hpp"
+#include "travkit/sim/lidar2d_sim.hpp"
+#include "travkit/sim/sales_floor_scene.hpp"
+
+namespace {
+
+namespace loc = travkit::localization;
+using travkit::Pose2;
+
+struct SalesFloor {
+  travkit::sim::SceneWithInfo scene = travkit::sim::sales_floor_scene();
+  travkit::mapping::OccupancyGrid map = travkit::sim::grid_covering(scene.area, 0.05, 0.1);
+  travkit::LaserScan scan;
+  Pose2 robot{5.0, 8.0, 0.4};
+  SalesFloor() {
+    travkit::sim::Rect r = scene.area;
+    r.x_min -= 0.1;
+    r.x_max += 0.1;
+    r.y_min -= 0.1;
+    r.y_max += 0.1;
+    travkit::sim::GroundTruthBand band;
+    band.z_low_m = band.z_high_m = 0.25;
+    band.require_level_floor = false;
+    travkit::sim::fill_ground_truth(scene.scene, r, band, map);
+    travkit::sensors::Lidar2dParams lidar;  // 360 beams, 1 deg
+    lidar.mount_height_m = 0.25f;
+    travkit::sim::simulate_scan(scene.scene, robot, lidar, nullptr, scan);
+  }
+};
+
+const SalesFloor& sales_floor() {
+  static const SalesFloor s;
+  return s;
+}
+
+// One update per iteration; odometry steps 0.25 m forward and back so every
+// call runs. The particle count is pinned (min = max), recovery off.
+void BM_AmclUpdate_60Beams(benchmark::State& state) {
+  const SalesFloor& s = sales_floor();
+  loc::AmclParams params;
+  params.min_particles = params.max_particles = static_cast<std::size_t>(state.range(0));
+  params.alpha_fast = 0.0;
+  params.likelihood.max_beams = 60;
+  loc::Amcl amcl(s.map, params, 1);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  cov.diagonal() << 0.3 * 0.3, 0.3 * 0.3, 0.1 * 0.1;
+  amcl.initialize(s.robot, cov);
+  Pose2 odometry;
+  double step = 0.25;
+  for (auto _ : state) {
+    odometry.x += step;
+    step = -step;
+    benchmark::DoNotOptimize(amcl.update(odometry, s.scan, Pose2{}));
+    benchmark::DoNotOptimize(amcl.estimate().pose.x);
+  }
+  state.counters["particles"] = double(amcl.particles().size());
+  state.counters["beams"] = double(amcl.last_update().beams_used);
+}
+BENCHMARK(BM_AmclUpdate_60Beams)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// Rooms of 5 m (100 cells) with 1 m doors and 0.1% clutter: a building-sized map.
+std::vector<std::uint8_t> building(int n) {
+  std::vector<std::uint8_t> f(std::size_t(n) * std::size_t(n), 0);
+  loc::ParticleRng rng(7);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const bool wall = (i % 100 == 0 && j % 100 > 20) || (j % 100 == 0 && i % 100 > 20);
+      f[std::size_t(j) * std::size_t(n) + std::size_t(i)] = wall || rng.uniform() < 0.001 ? 1 : 0;
+    }
+  }
+  return f;
+}
+
+const std::vector<std::uint8_t>& building_cached(int n) {
+  static std::map<int, std::vector<std::uint8_t>> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) it = cache.emplace(n, building(n)).first;
+  return it->second;
+}
+
+constexpr int kCapCells = 40;  // 2 m at 5 cm
+
+void BM_DistanceTransform_Exact(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::vector<std::uint8_t>& f = building_cached(n);
+  loc::DistanceTransform dt;
+  for (auto _ : state) {
+    dt.compute(n, n, kCapCells, [&](int i, int j) { return f[std::size_t(j) * std::size_t(n) + std::size_t(i)] != 0; });
+    benchmark::DoNotOptimize(dt.squared_distances().data());
+  }
+  state.SetComplexityN(state.range(0) * state.range(0));
+}
+BENCHMARK(BM_DistanceTransform_Exact)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
+
+// The naive method: every cell scans the (2 cap + 1)^2 window around it.
+void BM_DistanceTransform_NaiveWindow(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::vector<std::uint8_t>& f = building_cached(n);
+  std::vector<std::uint32_t> out(f.size());
+  const auto cap2 = std::uint32_t(kCapCells * kCapCells);
+  for (auto _ : state) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        std::uint32_t best = cap2;
+        for (int dj = -kCapCells; dj <= kCapCells; ++dj) {
+          const int y = j + dj;
+          if (y < 0 || y >= n) continue;
+          for (int di = -kCapCells; di <= kCapCells; ++di) {
+            const int x = i + di;
+            if (x < 0 || x >= n || !f[std::size_t(y) * std::size_t(n) + std::size_t(x)]) continue;
+            best = std::min(best, std::uint32_t(di * di + dj * dj));
+          }
+        }
+        out[std::size_t(j) * std::size_t(n) + std::size_t(i)] = best;
+      }
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetComplexityN(state.range(0) * state.range(0));
+}
+BENCHMARK(BM_DistanceTransform_NaiveWindow)->Arg(250)->Arg(500)->Unit(benchmark::kMillisecond);
+
+std::vector<double> random_weights(std::size_t n) {
+  loc::ParticleRng rng(3);
+  std::vector<double> w(n);
+  for (double& x : w) x = std::exp(-5.0 * rng.uniform());
+  return w;
+}
+
+void BM_Resample_LowVariance(benchmark::State& state) {
+  const std::vector<double> w = random_weights(static_cast<std::size_t>(state.range(0)));
+  std::vector<std::uint32_t> out;
+  loc::ParticleRng rng(1);
+  for (auto _ : state) {
+    loc::low_variance_select(w, w.size(), rng.uniform(), out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_Resample_LowVariance)->Arg(1000)->Arg(10000)->Arg(100000)->Complexity();
+
+// Baseline: n independent draws, each a binary search of the cumulative sum.
+void BM_Resample_Multinomial(benchmark::State& state) {
+  const std::vector<double> w = random_weights(static_cast<std::size_t>(state.range(0)));
+  std::vector<double> cumulative(w.size());
+  std::vector<std::uint32_t> out(w.size());
+  loc::ParticleRng rng(1);
+  for (auto _ : state) {
+    double total = 0.0;
+    for (std::size_t i = 0; i < w.size(); ++i) cumulative[i] = total += w[i];
+    for (std::uint32_t& o : out) {
+      const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), rng.uniform() * total);
+      o = static_cast<std::uint32_t>(std::min<std::ptrdiff_t>(it - cumulative.begin(), std::ptrdiff_t(w.size()) - 1));
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_Resample_Multinomial)->Arg(1000)->Arg(10000)->Arg(100000)->Complexity();
+
+}  // namespace

@@ -1,0 +1,231 @@
+// Runs AMCL over a CARMEN log on a map_server map: motion from the
+// odometry fields of the FLASER lines, the sensor model from their ranges.
+// Writes the estimated pose for every FLASER line as CSV next to that
+// line's laser pose (ref_*), so a log with corrected poses can be scored,
+// and a picture of the map with both paths.
+//
+//   amcl_log --log FILE --map map.yaml [--init-from-log | --global]
+//            [--particles-max N] [--seed N] --out poses.csv [--png out.png]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "map_pictures.hpp"
+#include "png_writer.hpp"
+#include "travkit/localization/amcl.hpp"
+#include "travkit/localization/carmen_log.hpp"
+#include "travkit/mapping/map_file.hpp"
+
+namespace {
+
+using travkit::Pose2;
+using travkit_examples::parse_float;
+using travkit_examples::UsageError;
+
+constexpr const char* kHelp = R"(usage: amcl_log --log FILE --map map.yaml [--init-from-log | --global] --out poses.csv [options]
+
+Adaptive Monte-Carlo localisation over a CARMEN log: each FLASER line's
+odometry fields drive the motion model, its ranges the likelihood field.
+The map must be in the frame of the log's laser poses (map_from_log makes
+one). One CSV row per FLASER line: t,x,y,yaw,ref_x,ref_y,ref_yaw, where
+t is the line's ipc_timestamp [s], x,y,yaw the estimated laser pose (the
+last AMCL estimate moved on by the odometry since) and ref_* the line's
+laser-pose fields.
+
+  --log FILE            the CARMEN log (required)
+  --map FILE            map_server YAML (required)
+  --init-from-log       start at the first line's laser pose (default)
+  --global              start with particles over all free space
+  --particles-max N     most particles (default 5000; a global start uses them all)
+  --particles-min N     fewest particles (default 500)
+  --seed N              random seed (default 1)
+  --laser-offset X,Y,YAW  the laser's pose on the robot [m, m, rad] (default 0,0,0)
+  --max-range M         readings at or beyond this are "no return" [m] (default 30)
+  --out FILE            the CSV (required)
+  --png FILE            the map with the estimated path (red) and the logged one (green)
+  -h, --help            this text
+
+Exit status: 0 on success, 1 when an output file cannot be written, 2 for
+bad arguments or an unreadable or malformed log or map.
+)";
+
+struct Options {
+  std::string log_path, map_path, out_path, png_path;
+  bool global = false, init_from_log = false, help = false;
+  std::size_t particles_max = 5000, particles_min = 500;
+  std::uint64_t seed = 1;
+  Pose2 laser_offset;
+  double max_range_m = 30.0;
+};
+
+std::size_t parse_count(const std::string& flag, const std::string& v, double lo, double hi) {
+  const double n = double(parse_float(flag, v));
+  if (!(n >= lo && n <= hi && n == std::floor(n))) {
+    throw UsageError(flag + ": '" + v + "' must be a whole number in [" + std::to_string(std::int64_t(lo)) + ", " +
+                     std::to_string(std::int64_t(hi)) + "]");
+  }
+  return static_cast<std::size_t>(n);
+}
+
+Options parse_args(int argc, char** argv) {
+  Options o;
+  const auto on_switch = [&](const std::string& flag) {
+    if (flag == "--help" || flag == "-h") {
+      o.help = true;
+    } else if (flag == "--global") {
+      o.global = true;
+    } else if (flag == "--init-from-log") {
+      o.init_from_log = true;
+    } else {
+      return false;
+    }
+    return true;
+  };
+  const auto takes_value = [](const std::string& flag) {
+    for (const char* f : {"--log", "--map", "--out", "--png", "--particles-max", "--particles-min", "--seed",
+                          "--laser-offset", "--max-range"}) {
+      if (flag == f) return true;
+    }
+    return false;
+  };
+  const auto on_value = [&](const std::string& flag, const std::string& v) {
+    if (flag == "--log") {
+      o.log_path = v;
+    } else if (flag == "--map") {
+      o.map_path = v;
+    } else if (flag == "--out") {
+      o.out_path = v;
+    } else if (flag == "--png") {
+      o.png_path = v;
+    } else if (flag == "--particles-max") {
+      o.particles_max = parse_count(flag, v, 1, 1 << 24);
+    } else if (flag == "--particles-min") {
+      o.particles_min = parse_count(flag, v, 1, 1 << 24);
+    } else if (flag == "--seed") {
+      // Parsed as text: a float would round seeds above 2^24.
+      if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 19) {
+        throw UsageError("--seed: '" + v + "' must be a whole number");
+      }
+      o.seed = std::stoull(v);
+    } else if (flag == "--laser-offset") {
+      const std::vector<float> p = travkit_examples::parse_list(flag, v, 3);
+      o.laser_offset = {p[0], p[1], p[2]};
+    } else {
+      o.max_range_m = parse_float(flag, v);
+      if (!(o.max_range_m > 0.0)) throw UsageError("--max-range: '" + v + "' must be > 0");
+    }
+  };
+  travkit_examples::parse_flags(argc, argv, on_switch, takes_value, on_value);
+  if (o.help) return o;
+  if (o.log_path.empty()) throw UsageError("--log FILE is required (see --help)");
+  if (o.map_path.empty()) throw UsageError("--map FILE is required (see --help)");
+  if (o.out_path.empty()) throw UsageError("--out FILE is required (see --help)");
+  if (o.global && o.init_from_log) throw UsageError("--global and --init-from-log exclude each other");
+  if (o.particles_min > o.particles_max) throw UsageError("--particles-min must not exceed --particles-max");
+  return o;
+}
+
+std::string one_line(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+int run(const Options& o) {
+  const travkit::localization::CarmenLog log = travkit::localization::read_carmen_log_file(o.log_path);
+  if (log.lasers.empty()) travkit::detail::throw_error("CARMEN log '", o.log_path, "' has no FLASER line");
+  const travkit::mapping::MapFile map = travkit::mapping::read_map(o.map_path);
+
+  travkit::localization::AmclParams params;
+  params.min_particles = o.particles_min;
+  params.max_particles = o.particles_max;
+  params.likelihood.max_range_m = o.max_range_m;
+  travkit::localization::Amcl amcl(map.grid, params, o.seed);
+  const Pose2 T_base_laser = o.laser_offset;
+  if (o.global) {
+    amcl.initialize_global();
+  } else {
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    cov.diagonal() << 0.25 * 0.25, 0.25 * 0.25, travkit::deg_to_rad(10.0) * travkit::deg_to_rad(10.0);
+    amcl.initialize(log.lasers.front().laser_pose * T_base_laser.inverse(), cov);
+  }
+
+  std::ofstream csv(o.out_path);
+  if (!csv) throw std::runtime_error("cannot create '" + o.out_path + "'");
+  csv << std::fixed << std::setprecision(6);
+  csv << "t,x,y,yaw,ref_x,ref_y,ref_yaw\n";
+  std::vector<Pose2> estimated, logged;
+  Pose2 odometry_at_estimate = log.lasers.front().odometry;
+  std::size_t updates = 0;
+  double seconds = 0.0, sum_sq = 0.0, sum_yaw_sq = 0.0, worst = 0.0;
+  for (const auto& laser : log.lasers) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (amcl.update(laser.odometry, laser.scan, T_base_laser)) {
+      ++updates;
+      odometry_at_estimate = laser.odometry;
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // The last estimate moved on by the odometry since it was made.
+    const Pose2 base = amcl.estimate().pose * (odometry_at_estimate.inverse() * laser.odometry);
+    const Pose2 est = base * T_base_laser;
+    const Pose2& ref = laser.laser_pose;
+    csv << laser.timestamp << ',' << est.x << ',' << est.y << ',' << est.yaw << ',' << ref.x << ',' << ref.y << ','
+        << ref.yaw << '\n';
+    const double d = std::hypot(est.x - ref.x, est.y - ref.y);
+    const double a = travkit::angle_difference(est.yaw, ref.yaw);
+    sum_sq += d * d;
+    sum_yaw_sq += a * a;
+    worst = std::max(worst, d);
+    estimated.push_back(est);
+    logged.push_back(ref);
+  }
+  csv.close();
+  if (!csv) throw std::runtime_error("writing '" + o.out_path + "' failed");
+  const double n = double(log.lasers.size());
+  std::printf(
+      "amcl_log: %zu FLASER lines, %zu updates (%.2f ms each on average), %zu particles at the end\n"
+      "amcl_log: estimate vs the log's laser poses: RMS %.3f m, %.2f deg; max %.3f m; final %.3f m\n",
+      log.lasers.size(), updates, updates > 0 ? 1e3 * seconds / double(updates) : 0.0, amcl.particles().size(),
+      std::sqrt(sum_sq / n), travkit::rad_to_deg(std::sqrt(sum_yaw_sq / n)), worst,
+      std::hypot(estimated.back().x - logged.back().x, estimated.back().y - logged.back().y));
+  if (!o.png_path.empty()) {
+    const int scale = std::max(1, 1200 / std::max(map.grid.width(), map.grid.height()));
+    travkit_examples::MapPicture picture(map.grid, scale);
+    picture.draw_route(logged, {0, 170, 0});
+    picture.draw_route(estimated, {220, 0, 0});
+    travkit_examples::write_png(o.png_path, picture.image());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  try {
+    options = parse_args(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "amcl_log: %s\n", one_line(e.what()).c_str());
+    return 2;
+  }
+  if (options.help) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  try {
+    return run(options);
+  } catch (const travkit::Error& e) {  // unreadable or malformed log or map, invalid parameters
+    std::fprintf(stderr, "amcl_log: %s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const std::exception& e) {  // an output file could not be written
+    std::fprintf(stderr, "amcl_log: %s\n", one_line(e.what()).c_str());
+    return 1;
+  }
+}

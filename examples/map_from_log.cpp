@@ -1,0 +1,161 @@
+// Builds an occupancy grid from a CARMEN log by inserting every FLASER
+// scan at the laser pose written on its line, and saves it as a ROS
+// map_server map (PGM + YAML). A log whose poses were corrected (by SLAM)
+// gives a clean map; a raw log gives its odometry's map, drift and all.
+//
+//   map_from_log --log FILE --resolution M --out map.yaml [--max-range M] [--margin M]
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "cli.hpp"
+#include "travkit/localization/carmen_log.hpp"
+#include "travkit/mapping/map_file.hpp"
+#include "travkit/mapping/scan_insertion.hpp"
+
+namespace {
+
+using travkit_examples::parse_float;
+using travkit_examples::UsageError;
+
+constexpr const char* kHelp = R"(usage: map_from_log --log FILE --resolution M --out map.yaml [options]
+
+Inserts every FLASER scan of a CARMEN log at the laser pose of its line
+(x y theta) into an occupancy grid and writes it as a map_server map:
+map.yaml and map.pgm beside it. The map is in the log's frame.
+
+  --log FILE        the CARMEN log (required)
+  --resolution M    cell side [m] (required), in [0.01, 1]
+  --out FILE        the map YAML to write (required); the PGM gets its name
+  --max-range M     readings at or beyond this are "no return" [m] (default 30);
+                    81.91 (SICK's code) always is
+  --margin M        free border around what was seen [m] (default 1)
+  -h, --help        this text
+
+Exit status: 0 on success, 1 when the map cannot be written, 2 for bad
+arguments or an unreadable or malformed log.
+)";
+
+struct Options {
+  std::string log_path;
+  std::string out_path;
+  double resolution_m = 0.0;
+  double max_range_m = 30.0;
+  double margin_m = 1.0;
+  bool help = false;
+};
+
+Options parse_args(int argc, char** argv) {
+  Options o;
+  travkit_examples::parse_flags(
+      argc, argv,
+      [&](const std::string& flag) {
+        if (flag != "--help" && flag != "-h") return false;
+        o.help = true;
+        return true;
+      },
+      [](const std::string& flag) {
+        return flag == "--log" || flag == "--resolution" || flag == "--out" || flag == "--max-range" ||
+               flag == "--margin";
+      },
+      [&](const std::string& flag, const std::string& v) {
+        if (flag == "--log") {
+          o.log_path = v;
+        } else if (flag == "--out") {
+          o.out_path = v;
+        } else if (flag == "--resolution") {
+          o.resolution_m = parse_float(flag, v);
+          if (!(o.resolution_m >= 0.01 && o.resolution_m <= 1.0)) throw UsageError("--resolution: '" + v + "' must be in [0.01, 1]");
+        } else if (flag == "--max-range") {
+          o.max_range_m = parse_float(flag, v);
+          if (!(o.max_range_m > 0.0)) throw UsageError("--max-range: '" + v + "' must be > 0");
+        } else {
+          o.margin_m = parse_float(flag, v);
+          if (!(o.margin_m >= 0.0 && o.margin_m <= 100.0)) throw UsageError("--margin: '" + v + "' must be in [0, 100]");
+        }
+      });
+  if (o.help) return o;
+  if (o.log_path.empty()) throw UsageError("--log FILE is required (see --help)");
+  if (o.resolution_m == 0.0) throw UsageError("--resolution M is required (see --help)");
+  if (o.out_path.empty()) throw UsageError("--out map.yaml is required (see --help)");
+  return o;
+}
+
+std::string one_line(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+int run(const Options& o) {
+  const travkit::localization::CarmenLog log = travkit::localization::read_carmen_log_file(o.log_path);
+  if (log.lasers.empty()) travkit::detail::throw_error("CARMEN log '", o.log_path, "' has no FLASER line");
+  // Bounds of the laser poses and of every end point within range.
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  const auto extend = [&](double x, double y) {
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x);
+    y1 = std::max(y1, y);
+  };
+  for (const auto& laser : log.lasers) {
+    const travkit::Pose2& p = laser.laser_pose;
+    extend(p.x, p.y);
+    for (std::size_t k = 0; k < laser.scan.ranges.size(); ++k) {
+      const double r = double(laser.scan.ranges[k]);
+      if (!(std::isfinite(r) && r < o.max_range_m)) continue;
+      const double a = p.yaw + double(laser.scan.angle(k));
+      extend(p.x + r * std::cos(a), p.y + r * std::sin(a));
+    }
+  }
+  const double cells_x = std::ceil((x1 - x0 + 2.0 * o.margin_m) / o.resolution_m) + 1.0;
+  const double cells_y = std::ceil((y1 - y0 + 2.0 * o.margin_m) / o.resolution_m) + 1.0;
+  if (!(cells_x * cells_y <= double(travkit::mapping::kMaxGridCells))) {
+    travkit::detail::throw_error("the log covers ", x1 - x0, " x ", y1 - y0, " m: too many cells at ", o.resolution_m,
+                                 " m (use a coarser --resolution or a shorter --max-range)");
+  }
+  travkit::mapping::OccupancyGrid grid(static_cast<int>(cells_x), static_cast<int>(cells_y), o.resolution_m,
+                                       travkit::Pose2{x0 - o.margin_m, y0 - o.margin_m, 0.0});
+  travkit::LaserScan scan;
+  for (const auto& laser : log.lasers) {
+    scan = laser.scan;
+    scan.range_max = static_cast<float>(std::min(double(scan.range_max), o.max_range_m));
+    travkit::mapping::insert_scan(grid, scan, laser.laser_pose);
+  }
+  try {
+    travkit::mapping::write_map(grid, o.out_path);
+  } catch (const travkit::Error& e) {
+    throw std::runtime_error(e.what());  // an output problem: exit 1, not 2
+  }
+  std::printf("map_from_log: %zu scans, %d x %d cells at %.3f m, origin (%.2f, %.2f) -> %s\n", log.lasers.size(),
+              grid.width(), grid.height(), o.resolution_m, grid.origin().x, grid.origin().y, o.out_path.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  try {
+    options = parse_args(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "map_from_log: %s\n", one_line(e.what()).c_str());
+    return 2;
+  }
+  if (options.help) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  try {
+    return run(options);
+  } catch (const travkit::Error& e) {  // unreadable or malformed log, bad sizes
+    std::fprintf(stderr, "map_from_log: %s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const std::exception& e) {  // the map could not be written
+    std::fprintf(stderr, "map_from_log: %s\n", one_line(e.what()).c_str());
+    return 1;
+  }
+}

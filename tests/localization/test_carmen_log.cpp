@@ -1,0 +1,105 @@
+#include "travkit/localization/carmen_log.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+using travkit::localization::CarmenLog;
+using travkit::localization::read_carmen_log;
+using travkit::localization::read_carmen_log_file;
+
+namespace {
+
+CarmenLog parse(const std::string& text) {
+  std::istringstream in(text);
+  return read_carmen_log(in);
+}
+
+}  // namespace
+
+TEST_CASE("CARMEN FLASER and ODOM lines on a literal log", "[localization][carmen]") {
+  const CarmenLog log = parse(
+      "# comment\n"
+      "PARAM robot_front_laser_max 50.0 nohost 0.0\n"
+      "\n"
+      "FLASER 3 1.5 81.91 2.25 10.0 -2.0 0.5 9.0 -1.0 0.25 1134864629.9 b21 0.08\n"
+      "ODOM 1.0 2.0 -3.0 0.3 0.1 0.0 1134864630.0 b21 0.2\n");
+  REQUIRE(log.comment_lines == 1);
+  REQUIRE(log.skipped_lines == 1);
+  REQUIRE(log.lasers.size() == 1);
+  REQUIRE(log.odometry.size() == 1);
+  const auto& laser = log.lasers[0];
+  REQUIRE(laser.line == 4);
+  REQUIRE(laser.scan.ranges.size() == 3);
+  REQUIRE(laser.scan.ranges[0] == 1.5f);
+  REQUIRE(std::isinf(laser.scan.ranges[1]));  // 81.91: no return
+  REQUIRE(laser.scan.ranges[2] == 2.25f);
+  REQUIRE(laser.scan.angle_min == Approx(-travkit::kPi<double> / 2));
+  REQUIRE(laser.scan.angle(2) == Approx(travkit::kPi<double> / 2));
+  REQUIRE(laser.laser_pose.x == 10.0);
+  REQUIRE(laser.laser_pose.y == -2.0);
+  REQUIRE(laser.laser_pose.yaw == 0.5);
+  REQUIRE(laser.odometry.x == 9.0);
+  REQUIRE(laser.odometry.yaw == 0.25);
+  REQUIRE(laser.timestamp == 1134864629.9);
+  REQUIRE(laser.scan.stamp == 1134864629.9);
+  REQUIRE(laser.hostname == "b21");
+  REQUIRE(laser.logger_timestamp == 0.08);
+  const auto& odom = log.odometry[0];
+  REQUIRE(odom.line == 5);
+  REQUIRE(odom.pose.yaw == -3.0);
+  REQUIRE(odom.tv == 0.3);
+  REQUIRE(odom.rv == 0.1);
+  REQUIRE(odom.hostname == "b21");
+}
+
+TEST_CASE("CARMEN malformed lines name the line and the field", "[localization][carmen]") {
+  REQUIRE_THROWS_WITH(parse("# x\nFLASER 3 1 2 3 0 0 0 0 0 0 1.0 host\n"),
+                      Catch::Contains("line 2") && Catch::Contains("FLASER needs 14 fields"));
+  REQUIRE_THROWS_WITH(parse("FLASER 2 1 zz 0 0 0 0 0 0 1.0 host 2.0\n"),
+                      Catch::Contains("line 1") && Catch::Contains("range") && Catch::Contains("'zz'"));
+  REQUIRE_THROWS_WITH(parse("FLASER 1e9 1 2\n"), Catch::Contains("reading count"));
+  REQUIRE_THROWS_WITH(parse("FLASER -1 1 2\n"), Catch::Contains("reading count"));
+  REQUIRE_THROWS_WITH(parse("FLASER\n"), Catch::Contains("line 1"));
+  REQUIRE_THROWS_WITH(parse("\n\nODOM 1 2 3 4 5 6 7 host\n"), Catch::Contains("line 3") && Catch::Contains("ODOM"));
+  REQUIRE_THROWS_WITH(parse("ODOM 1 2 x 4 5 6 7 host 9\n"), Catch::Contains("pose") && Catch::Contains("'x'"));
+  REQUIRE_THROWS_AS(read_carmen_log_file("/nonexistent/log.clf"), travkit::Error);
+  std::istringstream in("");
+  travkit::localization::CarmenReadOptions bad;
+  bad.max_range_m = -1.0;
+  REQUIRE_THROWS_WITH(read_carmen_log(in, bad), Catch::Contains("max_range_m"));
+}
+
+TEST_CASE("CARMEN reader on the real MIT CSAIL log", "[localization][carmen]") {
+  const CarmenLog log = read_carmen_log_file(std::string(TRAVKIT_TEST_DATA_DIR) + "/mit-csail.clf");
+  REQUIRE(log.lasers.size() == 1988);
+  REQUIRE(log.odometry.empty());
+  REQUIRE(log.comment_lines == 3);
+  std::size_t no_return = 0, beams = 0;
+  double max_hit = 0.0;
+  for (const auto& laser : log.lasers) {
+    REQUIRE(laser.scan.ranges.size() == 361);
+    for (const float r : laser.scan.ranges) {
+      ++beams;
+      if (std::isinf(r)) {
+        ++no_return;
+      } else {
+        max_hit = std::max(max_hit, double(r));
+      }
+    }
+  }
+  REQUIRE(beams == 1988u * 361u);
+  REQUIRE(no_return == 23711);  // the 81.91 readings
+  REQUIRE(max_hit == Approx(42.4));
+  // First line: ranges start 1.40 1.39, pose and odometry 576.536523 0.106594 -2.255213.
+  const auto& first = log.lasers.front();
+  REQUIRE(first.scan.ranges[0] == 1.40f);
+  REQUIRE(first.laser_pose.x == Approx(576.536523));
+  REQUIRE(first.odometry.yaw == Approx(-2.255213));
+  REQUIRE(first.hostname == "b21");
+  REQUIRE(first.scan.angle_increment == Approx(travkit::deg_to_rad(0.5)));
+  // Stamps increase through the log.
+  for (std::size_t k = 1; k < log.lasers.size(); ++k) REQUIRE(log.lasers[k].timestamp > log.lasers[k - 1].timestamp);
+}
