@@ -74,9 +74,19 @@ if(TRAVKIT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
+# The API reference (target `docs`, when Doxygen is found); only at the top
+# level, where the name cannot clash with a parent project's own `docs`.
+if(TRAVKIT_IS_TOP_LEVEL)
+  include(cmake/travkitDocs.cmake)
+endif()
+
 if(TRAVKIT_INSTALL)
   include(CMakePackageConfigHelpers)
-  set(TRAVKIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/travkit)
+  # Header-only with INTERFACE targets only: the CMake package is
+  # arch-independent, so it goes to share/cmake (find_package looks there),
+  # never to a multiarch lib/<triplet>/cmake that GNUInstallDirs picks for
+  # the prefix /usr on Debian.
+  set(TRAVKIT_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/travkit)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(TARGETS travkit EXPORT travkitTargets)
   install(EXPORT travkitTargets NAMESPACE travkit:: DESTINATION ${TRAVKIT_CMAKE_DIR})
@@ -91,4 +101,6 @@ if(TRAVKIT_INSTALL)
     cmake/travkitComponents.cmake
     DESTINATION ${TRAVKIT_CMAKE_DIR})
   install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/travkit)
+  # pkg-config file (share/pkgconfig/travkit.pc) and CPack (cpack -G DEB).
+  include(cmake/travkitPackaging.cmake)
 endif()

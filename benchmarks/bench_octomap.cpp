@@ -27,7 +27,7 @@ const Frame& frame() {
     out.T_map_sensor = travkit::make_pose<double>(office.robot_start.x, office.robot_start.y, 0.45, 0.02, -0.03, 0.3);
     lidar.simulate(office.scene, out.T_map_sensor, out.points);
     for (const auto& p : out.points) {
-      const Eigen::Vector3d w = out.T_map_sensor * Eigen::Vector3d(p.x, p.y, p.z);
+      const Eigen::Vector3d w = out.T_map_sensor * Eigen::Vector3d(double(p.x), double(p.y), double(p.z));
       out.map_cloud.push_back(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
     }
     const Eigen::Vector3d o = out.T_map_sensor.translation();

@@ -80,7 +80,7 @@ void run_naive(benchmark::State& state, const Row& row, const Cloud& cloud) {
   for (auto _ : state) {
     std::fill(ranges.begin(), ranges.end(), std::numeric_limits<double>::infinity());
     for (const auto& q : cloud) {
-      const Eigen::Vector3d s(travkit::point_x(q), travkit::point_y(q), travkit::point_z(q));
+      const Eigen::Vector3d s(double(travkit::point_x(q)), double(travkit::point_y(q)), double(travkit::point_z(q)));
       if (std::isnan(s.x()) || std::isnan(s.y()) || std::isnan(s.z())) continue;
       const Eigen::Vector3d b = R * s + Eigen::Vector3d(0, 0, h);
       if (b.z() > double(p.robot_height_m) || b.z() < double(p.min_obstacle_height_m)) continue;

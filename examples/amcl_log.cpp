@@ -117,9 +117,9 @@ Options parse_args(int argc, char** argv) {
       o.seed = std::stoull(v);
     } else if (flag == "--laser-offset") {
       const std::vector<float> p = travkit_examples::parse_list(flag, v, 3);
-      o.laser_offset = {p[0], p[1], p[2]};
+      o.laser_offset = {double(p[0]), double(p[1]), double(p[2])};
     } else {
-      o.max_range_m = parse_float(flag, v);
+      o.max_range_m = double(parse_float(flag, v));
       if (!(o.max_range_m > 0.0)) throw UsageError("--max-range: '" + v + "' must be > 0");
     }
   };

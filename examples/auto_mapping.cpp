@@ -63,15 +63,7 @@ Options parse(int argc, char** argv) {
           }
           o.scene = value;
         } else if (flag == "--seed") {
-          // strtoull alone would accept " 5", "+5" and wrap "-1"; overflow sets ERANGE.
-          char* end = nullptr;
-          errno = 0;
-          const unsigned long long v = std::strtoull(value.c_str(), &end, 10);
-          if (value.empty() || !std::isdigit(static_cast<unsigned char>(value[0])) ||
-              end != value.c_str() + value.size() || errno == ERANGE) {
-            throw travkit_examples::UsageError("--seed: '" + value + "' is not a non-negative integer");
-          }
-          o.seed = v;
+          o.seed = travkit_examples::parse_seed(flag, value);
         } else {
           o.png_dir = value;
         }
@@ -171,8 +163,8 @@ int main(int argc, char** argv) {
     const double compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     const ex::ClassifiedGrid truth =
-        ex::ground_truth_map(info.scene, result.classified, area, params.lidar.mount_height_m,
-                             params.lidar.mount_height_m);
+        ex::ground_truth_map(info.scene, result.classified, area, double(params.lidar.mount_height_m),
+                             double(params.lidar.mount_height_m));
     const ex::Coverage cov =
         ex::coverage(result.classified, truth, {info.robot_start.x, info.robot_start.y}, params.robot_radius_m);
     std::printf("end: %s after %zu scans, %zu replans, %zu blacklisted, computed in %.2f s\n",

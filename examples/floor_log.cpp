@@ -91,16 +91,7 @@ Options parse_args(int argc, char** argv) {
             throw UsageError("--simulate: '" + v + "' must be paper31, elevator10 or flat");
           o.simulate = v;
         }
-        if (flag == "--seed") {
-          // Parsed as an integer: through a float, seeds above 2^24 would silently change.
-          char* end = nullptr;
-          errno = 0;
-          const unsigned long long seed = std::strtoull(v.c_str(), &end, 10);
-          if (v.empty() || !std::isdigit(static_cast<unsigned char>(v[0])) || end != v.c_str() + v.size() ||
-              errno == ERANGE)
-            throw UsageError("--seed: '" + v + "' must be a whole number >= 0");
-          o.seed = seed;
-        }
+        if (flag == "--seed") o.seed = travkit_examples::parse_seed(flag, v);
         if (flag == "--noise-pa") {
           o.noise_pa = double(travkit_examples::parse_float(flag, v));
           if (o.noise_pa < 0.0) throw UsageError("--noise-pa: '" + v + "' must be >= 0");

@@ -68,13 +68,13 @@ Options parse_args(int argc, char** argv) {
         } else if (flag == "--out") {
           o.out_path = v;
         } else if (flag == "--resolution") {
-          o.resolution_m = parse_float(flag, v);
+          o.resolution_m = double(parse_float(flag, v));
           if (!(o.resolution_m >= 0.01 && o.resolution_m <= 1.0)) throw UsageError("--resolution: '" + v + "' must be in [0.01, 1]");
         } else if (flag == "--max-range") {
-          o.max_range_m = parse_float(flag, v);
+          o.max_range_m = double(parse_float(flag, v));
           if (!(o.max_range_m > 0.0)) throw UsageError("--max-range: '" + v + "' must be > 0");
         } else {
-          o.margin_m = parse_float(flag, v);
+          o.margin_m = double(parse_float(flag, v));
           if (!(o.margin_m >= 0.0 && o.margin_m <= 100.0)) throw UsageError("--margin: '" + v + "' must be in [0, 100]");
         }
       });

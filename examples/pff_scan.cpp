@@ -515,7 +515,7 @@ constexpr double kViewRadius = 8.0;  // [m] default picture: the points this nea
 TopView choose_view(const Options& o, const std::vector<PicturePoint>& points) {
   double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;  // the sensor is always in the picture
   if (o.area) {
-    x0 = (*o.area)[0], x1 = (*o.area)[1], y0 = (*o.area)[2], y1 = (*o.area)[3];
+    x0 = double((*o.area)[0]), x1 = double((*o.area)[1]), y0 = double((*o.area)[2]), y1 = double((*o.area)[3]);
   } else {
     for (const PicturePoint& p : points) {
       const double x = double(p.x), y = double(p.y);
@@ -548,7 +548,7 @@ void draw_points(RgbImage& image, const TopView& view, const std::vector<Picture
   for (std::size_t layer = 0; layer < std::size_t(Layer::kCount); ++layer) {
     for (const PicturePoint& p : points) {
       if (std::size_t(p.layer) != layer) continue;
-      const Eigen::Vector2i px = view.pixel(p.x, p.y);
+      const Eigen::Vector2i px = view.pixel(double(p.x), double(p.y));
       image.dot(px.x(), px.y(), radius, kLayerColors[layer]);
     }
   }
@@ -605,7 +605,9 @@ void draw_sensor(RgbImage& image, const TopView& view) {
   image.dot(c.x(), c.y(), 1, palette::kScan);
 }
 
-std::string fixed(double value, int decimals) {
+template <class Number>
+std::string fixed(Number number, int decimals) {
+  const double value = static_cast<double>(number);
   char text[32];
   std::snprintf(text, sizeof text, "%.*f", decimals, value);
   return text;

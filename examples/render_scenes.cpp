@@ -62,7 +62,7 @@ RgbImage lidar_view(const travkit::sim::SceneWithInfo& info, std::size_t& points
   const TopView view = view_of(info, 0.02);
   RgbImage image(view.width(), view.height(), travkit::viz::Rgb{250, 250, 250});
   for (const auto& p : cloud) {
-    const Eigen::Vector3d w = T_world_sensor * Eigen::Vector3d(p.x, p.y, p.z);
+    const Eigen::Vector3d w = T_world_sensor * Eigen::Vector3d(double(p.x), double(p.y), double(p.z));
     const Eigen::Vector2i px = view.pixel(w.x(), w.y());
     image.dot(px.x(), px.y(), 1, travkit::viz::height_color(float(w.z()), kLowest, kHighest));
   }

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
         [](const std::string& flag) { return flag == "--out" || flag == "--seed"; },
         [&](const std::string& flag, const std::string& value) {
           if (flag == "--out") out_dir = value;
-          if (flag == "--seed") options.seed = static_cast<std::uint64_t>(travkit_examples::parse_float(flag, value));
+          if (flag == "--seed") options.seed = travkit_examples::parse_seed(flag, value);
         });
     if (help) {
       std::fputs(kHelp, stdout);

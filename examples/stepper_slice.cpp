@@ -60,9 +60,9 @@ int main(int argc, char** argv) {
         },
         [&](const std::string& flag, const std::string& value) {
           if (flag == "--out") out_dir = value;
-          if (flag == "--x") x = travkit_examples::parse_float(flag, value);
-          if (flag == "--y") y = travkit_examples::parse_float(flag, value);
-          if (flag == "--z") z = travkit_examples::parse_float(flag, value);
+          if (flag == "--x") x = double(travkit_examples::parse_float(flag, value));
+          if (flag == "--y") y = double(travkit_examples::parse_float(flag, value));
+          if (flag == "--z") z = double(travkit_examples::parse_float(flag, value));
           if (flag == "--height") slice.height_m = travkit_examples::parse_float(flag, value);
         });
     if (help) {

@@ -86,9 +86,9 @@ int main(int argc, char** argv) {
           if (flag == "--out") out_dir = value;
           if (flag == "--csv") csv_path = value;
           if (flag == "--scene") scene_name = value;
-          if (flag == "--seed") options.seed = static_cast<std::uint64_t>(travkit_examples::parse_float(flag, value));
-          if (flag == "--robot-radius") options.robot_radius_m = travkit_examples::parse_float(flag, value);
-          if (flag == "--resolution") options.resolution_m = travkit_examples::parse_float(flag, value);
+          if (flag == "--seed") options.seed = travkit_examples::parse_seed(flag, value);
+          if (flag == "--robot-radius") options.robot_radius_m = double(travkit_examples::parse_float(flag, value));
+          if (flag == "--resolution") options.resolution_m = double(travkit_examples::parse_float(flag, value));
           if (flag == "--vlp16-height") options.vlp16_height_m = travkit_examples::parse_float(flag, value);
         });
     if (help) {

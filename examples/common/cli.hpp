@@ -2,7 +2,10 @@
 // The command-line handling every example shares: --flag value and
 // --flag=value, switches, numbers checked to the last character, and one
 // error type that main turns into a one-line message and exit code 2.
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -40,6 +43,20 @@ inline std::vector<float> parse_list(const std::string& flag, const std::string&
     throw UsageError(flag + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
   }
   return values;
+}
+
+/// A whole number >= 0, the whole of `text` (seeds: parsed as integers, since
+/// through a float seeds above 2^24 would silently change).
+/// \throw UsageError naming `flag`.
+inline std::uint64_t parse_seed(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || end != text.c_str() + text.size() ||
+      errno == ERANGE) {
+    throw UsageError(flag + ": '" + text + "' must be a whole number >= 0");
+  }
+  return static_cast<std::uint64_t>(value);
 }
 
 inline bool ends_with(const std::string& s, const std::string& suffix) {

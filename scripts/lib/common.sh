@@ -10,6 +10,8 @@ TRAVKIT_DEBIAN_PACKAGES=(
   libpcl-dev              # optional adapter travkit::pcl
   liboctomap-dev          # optional adapter travkit::octomap
   libpng-dev              # PNG pictures of the examples
+  doxygen                 # API reference (scripts/check-docs)
+  clang-14 libclang-rt-14-dev  # second compiler, libFuzzer and the sanitizer runtimes
 )
 
 travkit_missing_packages() {

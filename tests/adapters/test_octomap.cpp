@@ -75,7 +75,7 @@ Frame office_frame() {
 octomap::Pointcloud in_map_frame(const Frame& frame) {
   octomap::Pointcloud cloud;
   for (const auto& p : frame.points) {
-    const Eigen::Vector3d w = frame.T_map_sensor * Eigen::Vector3d(p.x, p.y, p.z);
+    const Eigen::Vector3d w = frame.T_map_sensor * Eigen::Vector3d(double(p.x), double(p.y), double(p.z));
     cloud.push_back(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
   }
   return cloud;
@@ -292,7 +292,7 @@ TEST_CASE("stairs scene mapped in 3D from HybridPose poses matches the scene's g
       if (c.x() > 3.0f && c.x() < 5.8f && c.y() > 0.15f && c.y() < 1.15f) lowest = std::min(lowest, double(c.z()));
     } else if (it.getDepth() == estimated.getTreeDepth()) {
       ++free;
-      free_in_solid += scene.is_occupied(Eigen::Vector3d(c.x(), c.y(), c.z())) ? 1 : 0;
+      free_in_solid += scene.is_occupied(Eigen::Vector3d(double(c.x()), double(c.y()), double(c.z()))) ? 1 : 0;
     }
   }
   KeySet est_occupied, est_free, ref_occupied, ref_free;

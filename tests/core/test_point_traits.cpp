@@ -49,7 +49,7 @@ P make_point(float x, float y, float z);
 template <>
 UserPoint make_point<UserPoint>(float x, float y, float z) { return {x, y, z}; }
 template <>
-UserPointDouble make_point<UserPointDouble>(float x, float y, float z) { return {x, y, z, 7}; }
+UserPointDouble make_point<UserPointDouble>(float x, float y, float z) { return {double(x), double(y), double(z), 7}; }
 template <>
 PclLikePoint make_point<PclLikePoint>(float x, float y, float z) {
   PclLikePoint p{};
@@ -64,13 +64,15 @@ VelodynePoint make_point<VelodynePoint>(float x, float y, float z) { return {x, 
 template <>
 Eigen::Vector3f make_point<Eigen::Vector3f>(float x, float y, float z) { return {x, y, z}; }
 template <>
-Eigen::Vector3d make_point<Eigen::Vector3d>(float x, float y, float z) { return {x, y, z}; }
+Eigen::Vector3d make_point<Eigen::Vector3d>(float x, float y, float z) { return {double(x), double(y), double(z)}; }
 template <>
 Eigen::Vector4f make_point<Eigen::Vector4f>(float x, float y, float z) { return {x, y, z, 1.0f}; }
 template <>
 std::array<float, 3> make_point<std::array<float, 3>>(float x, float y, float z) { return {x, y, z}; }
 template <>
-std::array<double, 3> make_point<std::array<double, 3>>(float x, float y, float z) { return {x, y, z}; }
+std::array<double, 3> make_point<std::array<double, 3>>(float x, float y, float z) {
+  return {double(x), double(y), double(z)};
+}
 
 }  // namespace
 

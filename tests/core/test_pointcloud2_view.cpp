@@ -167,6 +167,20 @@ TEST_CASE("an empty cloud with a valid layout is a valid empty view", "[core][po
   CHECK(visited == 0);
 }
 
+TEST_CASE("an empty cloud of width 0 and height 2^32 - 1 returns at once", "[core][pointcloud2][fuzz]") {
+  // Found by fuzz_pointcloud2_view: width 0 makes any height a valid layout
+  // (row_step 0 needs no byte), and for_each walked all 4 billion empty rows.
+  auto layout = vlp16_layout(0);
+  layout.row_step = 0;
+  layout.height = 0xFFFFFFFFu;
+  const std::vector<std::uint8_t> bytes(48, 0);
+  const PointCloud2View view(layout, bytes.data(), bytes.size());
+  CHECK(view.empty());
+  std::size_t visited = 0;
+  view.for_each([&](std::size_t, float, float, float) { ++visited; });
+  CHECK(visited == 0);
+}
+
 TEST_CASE("PointCloud2View rejects every malformed layout before reading", "[core][pointcloud2]") {
   auto layout = vlp16_layout(10);
   auto bytes = vlp16_bytes(10);

@@ -28,7 +28,7 @@ Run explore(const travkit::sim::SceneWithInfo& info, const ex::ValidArea& area, 
                         });
   if (goals_outside) *goals_outside = outside;
   const ex::ClassifiedGrid truth = ex::ground_truth_map(info.scene, result.classified, area,
-                                                        params.lidar.mount_height_m, params.lidar.mount_height_m);
+                                                        double(params.lidar.mount_height_m), double(params.lidar.mount_height_m));
   const ex::Coverage cov =
       ex::coverage(result.classified, truth, {info.robot_start.x, info.robot_start.y}, params.robot_radius_m);
   return {std::move(result), cov};

@@ -1,6 +1,7 @@
 #include "travkit/pff/angle_bins.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -95,6 +96,19 @@ TEST_CASE("AngleBins never returns an index out of bounds", "[pff][bins]") {
   }
 }
 
+TEST_CASE("AngleBins exact_bin_of puts a NaN direction outside every bin", "[pff][bins][fuzz]") {
+  // Found by fuzz_depth_image: a ray with a NaN component reached the cast
+  // of a NaN angle to a bin index, which is undefined behaviour.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (const float fov : {360.0f, 180.0f}) {
+    const AngleBins bins(fov, 0.4f);
+    CHECK(bins.exact_bin_of(nan, 0.0f) == AngleBins::kOutside);
+    CHECK(bins.exact_bin_of(1.0f, nan) == AngleBins::kOutside);
+    CHECK(bins.exact_bin_of(nan, nan) == AngleBins::kOutside);
+    CHECK(bins.exact_bin_of(1.0f, 0.0f) == bins.bin_of(1.0f, 0.0f));
+  }
+}
+
 TEST_CASE("AngleBins rejects invalid layouts", "[pff][bins]") {
   using Catch::Contains;
   CHECK_THROWS_WITH(AngleBins(0.0f, 0.4f), Contains("fov_deg = 0 must be in (0, 360]"));
@@ -102,4 +116,6 @@ TEST_CASE("AngleBins rejects invalid layouts", "[pff][bins]") {
   CHECK_THROWS_WITH(AngleBins(360.0f, 0.0f), Contains("resolution_deg = 0 must be in (0, fov_deg]"));
   CHECK_THROWS_WITH(AngleBins(60.0f, 90.0f), Contains("resolution_deg = 90"));
   CHECK_THROWS_WITH(AngleBins(360.0f, 1e-30f), Contains("gives more than 262144 bins"));
+  // One bin, but narrower than the fast angle's error (found by fuzz_pff_params).
+  CHECK_THROWS_WITH(AngleBins(1e-16f, 1e-16f), Contains("it must be >= 0.00137"));
 }

@@ -9,6 +9,7 @@
 // change one beam's range, so ranges are compared within 1e-4 m on 99.5 % of
 // the beams that either path fills; the counts of FrameStats are compared
 // exactly (the simulated frames here have no point that close to an edge).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -134,8 +135,8 @@ TEST_CASE("DepthImageFilter equals Filter on the back-projected cloud", "[pff][d
     // Stairs: 1.4 m before the stairwell's edge (x = 3.0), looking into it.
     // Office: at the robot's start, looking at the desks along the east wall.
     const float height = c.stairs ? 0.5f : 0.6f;
-    const Frame f = c.stairs ? render(stairs.scene, k, 1.6, 0.85, height, 0.0, c.pitch_down_deg, 0.0, seed++)
-                             : render(office.scene, k, 6.0, 3.2, height, 0.0, c.pitch_down_deg, 0.0, seed++);
+    const Frame f = c.stairs ? render(stairs.scene, k, 1.6, 0.85, double(height), 0.0, double(c.pitch_down_deg), 0.0, seed++)
+                             : render(office.scene, k, 6.0, 3.2, double(height), 0.0, double(c.pitch_down_deg), 0.0, seed++);
     const PffParams params = camera_params(height, c.pitch_down_deg);
 
     const travkit::sensors::DepthRays rays(k);
@@ -220,6 +221,31 @@ TEST_CASE("DepthImageFilter rejects images that do not match the intrinsics", "[
   const LaserScan& scan = filter.process(mm.data(), 640, 480);
   CHECK(filter.stats().input_points == mm.size());
   CHECK(scan.ranges.size() == 226);
+}
+
+TEST_CASE("DepthImageFilter: rays that overflow from a tiny focal length are dropped, not binned",
+          "[pff][depth_image][fuzz]") {
+  // Found by fuzz_depth_image: fx = 4.6e-41 passes validate() (finite, > 0),
+  // so the ray of a pixel off the principal point is -inf, the rotated ray
+  // (-inf, NaN, 1) and its bin was computed from a NaN angle (undefined
+  // behaviour). The pixel now has no bin and no horizontal distance.
+  PinholeIntrinsics k;
+  k.width = 1;
+  k.height = 1;
+  k.fx = 4.591775e-41f;
+  k.fy = 1.0f;
+  k.cx = 0.5f;
+  k.cy = 0.0f;
+  k.range_min_m = 0.0f;
+  k.range_max_m = 10.0f;
+  DepthImageFilter filter(PffParams{}, k);
+  const std::uint16_t mm = 1000;
+  const LaserScan& scan = filter.process(&mm, 1, 1);
+  const FrameStats& s = filter.stats();
+  CHECK(s.input_points == 1);
+  CHECK(s.dropped_range + s.dropped_fov == 1);
+  CHECK(s.filled_bins == 0);
+  CHECK(std::none_of(scan.ranges.begin(), scan.ranges.end(), [](float r) { return std::isfinite(r); }));
 }
 
 TEST_CASE("DepthImageFilter counts zero, NaN and out-of-range depths as invalid", "[pff][depth_image]") {

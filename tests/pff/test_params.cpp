@@ -60,6 +60,21 @@ TEST_CASE("PffParams::validate names the field and its range", "[pff][params]") 
   fails_with("fixed_wall_distance_m = 100 must be in [range_min_m, range_max_m]");
 }
 
+TEST_CASE("PffParams::validate refuses a bin finer than 360 / 2^18 deg even in a tiny field of view",
+          "[pff][params][fuzz]") {
+  // Found by fuzz_pff_params: fov_deg = resolution_deg = 1.4e-16 is one bin,
+  // so the bin-count check passed, but a point's bin position (angle / R,
+  // ~1e16) overflowed the int conversion in the angle kernel (undefined).
+  PffParams p;
+  p.fov_deg = 1.4324054e-16f;
+  p.resolution_deg = 1.4324054e-16f;
+  CHECK_THROWS_WITH(p.validate(), Contains("it must be >= 0.00137"));
+  CHECK_THROWS_AS(travkit::pff::Filter(p), travkit::Error);
+  p.fov_deg = 0.002f;  // the smallest R is still allowed in a small field of view
+  p.resolution_deg = 0.0014f;
+  REQUIRE_NOTHROW(p.validate());
+}
+
 TEST_CASE("validate_against_sensor warns when R is finer than the sensor", "[pff][params]") {
   PffParams p;
   p.resolution_deg = 0.1f;

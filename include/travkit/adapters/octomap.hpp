@@ -185,7 +185,7 @@ class OctomapInserter {
       const bool cut = limited && range_sq > max_range_sq;
       const Eigen::Vector3f end = cut ? Eigen::Vector3f(t + (p - t) * (max_range / std::sqrt(range_sq))) : p;
       octomap::OcTreeKey key;
-      if (!tree.coordToKeyChecked(end.x(), end.y(), end.z(), key)) {
+      if (!tree.coordToKeyChecked(octomap::point3d(end.x(), end.y(), end.z()), key)) {
         ++stats_.out_of_tree;
         return;
       }

@@ -61,7 +61,9 @@ class FieldAccessor {
   /// `point` is the first byte of a point, already bounds-checked by the view.
   float read(const std::uint8_t* point) const noexcept {
     unsigned char bytes[8];
-    const std::size_t size = point_field_type_size(datatype_);
+    // Clamped although the view only builds accessors for known datatypes
+    // (at most 8 bytes): the copy can never run past `bytes`.
+    const std::size_t size = std::min<std::size_t>(point_field_type_size(datatype_), sizeof bytes);
     std::memcpy(bytes, point + offset_, size);
     if (swap_) std::reverse(bytes, bytes + size);
     switch (static_cast<PointFieldType>(datatype_)) {
@@ -150,6 +152,8 @@ class PointCloud2View {
   /// are resolved once here, so the per-point loop has no branch on them.
   template <class Visitor>
   void for_each(Visitor&& visit) const {
+    // Width 0 with any height is a valid empty layout: do not walk its rows.
+    if (empty()) return;
     if (xyz_is_double_) {
       swap_ ? loop<double, true>(visit) : loop<double, false>(visit);
     } else {

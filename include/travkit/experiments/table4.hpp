@@ -267,7 +267,7 @@ inline Table4Map score(std::string sensor, std::optional<int> h_r_cm, mapping::O
     sim::fill_ground_truth(scene.scene, scene.area, band, truth);
     return truth;
   };
-  result.maps.push_back(detail::score("2d", std::nullopt, std::move(map_2d), truth_for(options.lidar2d_height_m),
+  result.maps.push_back(detail::score("2d", std::nullopt, std::move(map_2d), truth_for(double(options.lidar2d_height_m)),
                                       start, options, solver));
   const double area_2d = result.maps.front().traversable_m2;
   for (std::size_t k = 0; k < filters.size(); ++k) {

@@ -39,13 +39,17 @@ class AngleBins {
   /// edge rule only corrects by one bin.
   static constexpr std::uint32_t kMaxBins = 1u << 18;
 
-  /// \throw travkit::Error unless 0 < fov_deg <= 360 and 0 < resolution_deg <= fov_deg.
+  /// \throw travkit::Error unless 0 < fov_deg <= 360 and
+  ///        360 / (kMaxBins - 1) <= resolution_deg <= fov_deg.
   AngleBins(float fov_deg, float resolution_deg) {
     if (!(fov_deg > 0.0f && fov_deg <= 360.0f))
       detail::throw_error("AngleBins: fov_deg = ", fov_deg, " must be in (0, 360]");
     if (!(resolution_deg > 0.0f && resolution_deg <= fov_deg))
       detail::throw_error("AngleBins: resolution_deg = ", resolution_deg, " must be in (0, fov_deg]");
-    if (double(fov_deg) / double(resolution_deg) > double(kMaxBins) - 1.0)
+    // Both limits: a tiny fov with an equally tiny R has one bin, but narrower than
+    // the fast angle's error, and bin positions (angle / R) overflow an int.
+    if (double(fov_deg) / double(resolution_deg) > double(kMaxBins) - 1.0 ||
+        double(resolution_deg) < 360.0 / double(kMaxBins - 1))
       detail::throw_error("AngleBins: resolution_deg = ", resolution_deg, " gives more than ", kMaxBins,
                           " bins; it must be >= ", 360.0 / double(kMaxBins - 1));
     full_circle_ = fov_deg >= 360.0f;
@@ -114,8 +118,10 @@ class AngleBins {
 
   /// The reference: the bin of (x, y) from std::atan2 in double, with the
   /// same exact edge rule. Slower; used where a point's bin is computed once.
+  /// A NaN coordinate has no direction: kOutside.
   [[nodiscard]] std::uint32_t exact_bin_of(float x, float y) const noexcept {
     const double angle = std::atan2(double(y), double(x));
+    if (std::isnan(angle)) return kOutside;  // the cast to a bin below would be undefined
     if (!full_circle_ && std::fabs(angle) > half_fov_ + 1e-9) return kOutside;
     if (!full_circle_ && std::fabs(angle) > half_fov_ - 1e-9 && !inside_fov(x, y)) return kOutside;
     if (full_circle_ && angle > kPi<double> - 1e-9 && cross(edges_[count_], x, y) >= 0.0) return 0;

@@ -91,7 +91,10 @@ struct PffParams {
       throw_error("PffParams: fov_deg = ", fov_deg, " must be in (0, 360]");
     if (!(resolution_deg > 0.0f && resolution_deg <= fov_deg))
       throw_error("PffParams: resolution_deg = ", resolution_deg, " must be in (0, fov_deg = ", fov_deg, "]");
-    if (double(fov_deg) / double(resolution_deg) > double(kMaxBins) - 1.0)
+    // Both limits: a tiny fov with an equally tiny R has one bin, but narrower than
+    // the fast angle's error, and bin positions (angle / R) overflow an int.
+    if (double(fov_deg) / double(resolution_deg) > double(kMaxBins) - 1.0 ||
+        double(resolution_deg) < 360.0 / double(kMaxBins - 1))
       throw_error("PffParams: resolution_deg = ", resolution_deg, " gives more than ", kMaxBins,
                   " bins; it must be >= ", 360.0 / double(kMaxBins - 1));
     if (!(range_min_m > 0.0f && range_min_m < range_max_m) || !finite(range_max_m))

@@ -1,0 +1,535 @@
+#!/usr/bin/env python3
+"""Writes the seed corpora of the fuzz targets into fuzz/corpus/<target>/.
+
+Seeds are small files cut from the real recordings in tests/data (see
+tests/data/README.md for their sources and licences) plus hand-made valid
+and edge-case inputs, in the input formats the targets' header comments
+describe. The output is deterministic: running this again rewrites the
+same bytes. Run from anywhere: python3 fuzz/make_corpus.py
+"""
+import math
+import os
+import shutil
+import struct
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DATA = os.path.join(ROOT, "tests", "data")
+OUT = os.path.join(ROOT, "fuzz", "corpus")
+
+
+def read(name):
+    with open(os.path.join(DATA, name), "rb") as f:
+        return f.read()
+
+
+def write(target, name, data):
+    directory = os.path.join(OUT, target)
+    os.makedirs(directory, exist_ok=True)
+    with open(os.path.join(directory, name), "wb") as f:
+        f.write(data)
+
+
+def f32(*values):
+    return struct.pack("<%df" % len(values), *values)
+
+
+def f64(*values):
+    return struct.pack("<%dd" % len(values), *values)
+
+
+# ---------------------------------------------------------------- PCD files
+def split_pcd(data):
+    """(header lines, body) of a PCD file."""
+    lines, pos = [], 0
+    while True:
+        end = data.index(b"\n", pos)
+        line = data[pos:end].decode()
+        lines.append(line)
+        pos = end + 1
+        if line.startswith("DATA"):
+            return lines, data[pos:]
+
+
+def header_value(lines, key):
+    for line in lines:
+        if line.split()[:1] == [key]:
+            return line.split()[1:]
+    return None
+
+
+def point_step(lines):
+    sizes = [int(s) for s in header_value(lines, "SIZE")]
+    counts = [int(c) for c in header_value(lines, "COUNT") or ["1"] * len(sizes)]
+    return sum(s * c for s, c in zip(sizes, counts))
+
+
+def make_header(lines, width, height, data):
+    out = []
+    for line in lines:
+        key = line.split()[:1]
+        if key == ["WIDTH"]:
+            line = "WIDTH %d" % width
+        elif key == ["HEIGHT"]:
+            line = "HEIGHT %d" % height
+        elif key == ["POINTS"]:
+            line = "POINTS %d" % (width * height)
+        elif key == ["DATA"]:
+            line = "DATA " + data
+        out.append(line)
+    return ("\n".join(out) + "\n").encode()
+
+
+def lzf_decompress(data, expected):
+    out = bytearray()
+    i = 0
+    while i < len(data):
+        ctrl = data[i]
+        i += 1
+        if ctrl < 32:
+            out += data[i:i + ctrl + 1]
+            i += ctrl + 1
+            continue
+        length = ctrl >> 5
+        if length == 7:
+            length += data[i]
+            i += 1
+        length += 2
+        start = len(out) - ((ctrl & 31) << 8) - data[i] - 1
+        i += 1
+        for k in range(length):
+            out.append(out[start + k])
+    assert len(out) == expected
+    return bytes(out)
+
+
+def lzf_compress(data):
+    """A small greedy LZF encoder: literal runs and back-references."""
+    out, literal, table, i = bytearray(), bytearray(), {}, 0
+
+    def flush():
+        for k in range(0, len(literal), 32):
+            chunk = literal[k:k + 32]
+            out.append(len(chunk) - 1)
+            out.extend(chunk)
+        literal.clear()
+
+    while i < len(data):
+        key = data[i:i + 3]
+        j = table.get(key)
+        table[key] = i
+        if j is not None and len(key) == 3 and i - j - 1 < 8192:
+            length = 3
+            while i + length < len(data) and length < 264 and data[j + length] == data[i + length]:
+                length += 1
+            flush()
+            distance = i - j - 1
+            n = length - 2
+            if n < 7:
+                out.append((n << 5) | (distance >> 8))
+            else:
+                out.append((7 << 5) | (distance >> 8))
+                out.append(n - 7)
+            out.append(distance & 255)
+            i += length
+        else:
+            literal.append(data[i])
+            i += 1
+    flush()
+    return bytes(out)
+
+
+def to_fields_first(points, sizes):
+    """Array of structures -> one block per field (binary_compressed's order)."""
+    step = sum(sizes)
+    n = len(points) // step
+    blocks, offset = [], 0
+    for s in sizes:
+        blocks.append(b"".join(points[p * step + offset:p * step + offset + s] for p in range(n)))
+        offset += s
+    return b"".join(blocks)
+
+
+def pcd_seeds():
+    # VLP-16: the first 48 points, binary and ascii.
+    lines, body = split_pcd(read("vlp16_indoor_room.pcd"))
+    step = point_step(lines)
+    n = 48
+    points = body[:n * step]
+    write("fuzz_pcd", "vlp16_head_binary.pcd", make_header(lines, n, 1, "binary") + points)
+    types = header_value(lines, "TYPE")
+    sizes = [int(s) for s in header_value(lines, "SIZE")]
+    fmt = {("F", 4): "f", ("F", 8): "d", ("U", 1): "B", ("U", 2): "H", ("U", 4): "I",
+           ("I", 1): "b", ("I", 2): "h", ("I", 4): "i"}
+    rows = []
+    for p in range(16):
+        offset, words = p * step, []
+        for t, s in zip(types, sizes):
+            (v,) = struct.unpack_from("<" + fmt[(t, s)], points, offset)
+            words.append(repr(v) if t == "F" else str(v))
+            offset += s
+        rows.append(" ".join(words))
+    write("fuzz_pcd", "vlp16_head_ascii.pcd", make_header(lines, 16, 1, "ascii") + ("\n".join(rows) + "\n").encode())
+    sizes_xyz = sizes
+    write("fuzz_pcd", "vlp16_head_compressed.pcd",
+          make_header(lines, 24, 1, "binary_compressed") + compressed_body(points[:24 * step], sizes_xyz))
+
+    # Kinect v2 stairs: an organized 8 x 4 block from the top-left corner.
+    lines, body = split_pcd(read("kinect2_stairs_frontal.pcd"))
+    step, width = point_step(lines), int(header_value(lines, "WIDTH")[0])
+    block = b"".join(body[(r * width + 200) * step:(r * width + 208) * step] for r in range(200, 204))
+    write("fuzz_pcd", "kinect2_stairs_8x4_binary.pcd", make_header(lines, 8, 4, "binary") + block)
+
+    # Kinect v1 grabber frame: binary_compressed, a 16 x 4 block re-compressed.
+    lines, body = split_pcd(read("kinect_grabber_frame.pcd"))
+    step, width, height = point_step(lines), 640, 480
+    compressed, uncompressed = struct.unpack_from("<II", body)
+    fields_first = lzf_decompress(body[8:8 + compressed], uncompressed)
+    sizes = [int(s) for s in header_value(lines, "SIZE")]
+    n_all = width * height
+    aos = bytearray(n_all * step)
+    offset = 0
+    for s in sizes:
+        block = fields_first[n_all * offset:n_all * (offset + s)]
+        for p in range(n_all):
+            aos[p * step + offset:p * step + offset + s] = block[p * s:(p + 1) * s]
+        offset += s
+    sub = b"".join(bytes(aos[(r * width + 300) * step:(r * width + 316) * step]) for r in range(200, 204))
+    write("fuzz_pcd", "kinect_grabber_16x4_compressed.pcd",
+          make_header(lines, 16, 4, "binary_compressed") + compressed_body(sub, sizes))
+
+    # Hand-made: v0.6 POINTS only, comments, COUNT > 1, padding, F8, signed types.
+    write("fuzz_pcd", "v06_points_only_ascii.pcd", (
+        "# old style: no WIDTH / HEIGHT\nVERSION .6\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 3\n"
+        "DATA ascii\n1 2 3\n-1.5 0.25 nan\n+4 5e-3 inf\n").encode())
+    write("fuzz_pcd", "count_padding_ascii.pcd", (
+        "VERSION 0.7\nFIELDS x y z _ normal\nSIZE 8 8 8 1 4\nTYPE F F F U F\nCOUNT 1 1 1 3 3\n"
+        "WIDTH 2\nHEIGHT 1\nVIEWPOINT 1 2 3 0 0 0 1\nPOINTS 2\nDATA ascii\n"
+        "0.5 1.5 2.5 0 0 0 0 0 1\n-0.5 -1.5 -2.5 1 2 3 1 0 0\n").encode())
+    ints = struct.pack("<fffbhiBHI", 1.0, 2.0, 0.5, -3, -300, -70000, 200, 60000, 4000000000)
+    write("fuzz_pcd", "all_types_binary.pcd", (
+        "VERSION 0.7\nFIELDS x y z a b c d e f\nSIZE 4 4 4 1 2 4 1 2 4\nTYPE F F F I I I U U U\n"
+        "COUNT 1 1 1 1 1 1 1 1 1\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA binary\n").encode() + ints)
+    write("fuzz_pcd", "empty_binary.pcd", (
+        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\nHEIGHT 1\n"
+        "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA binary\n").encode())
+    write("fuzz_pcd", "no_xyz_ascii.pcd", (
+        "VERSION 0.7\nFIELDS intensity\nSIZE 2\nTYPE U\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n7 8\n").encode())
+
+
+def compressed_body(aos, sizes):
+    raw = to_fields_first(aos, sizes)
+    packed = lzf_compress(raw)
+    assert lzf_decompress(packed, len(raw)) == raw
+    return struct.pack("<II", len(packed), len(raw)) + packed
+
+
+# --------------------------------------------------------- PointCloud2View
+def field(name, offset, datatype, count=1):
+    name = name.encode()
+    return bytes([len(name)]) + name + struct.pack("<IBI", offset, datatype, count)
+
+
+def layout(fields, point_step, row_step, width, height, flags):
+    return bytes([len(fields)]) + b"".join(fields) + struct.pack("<IIIIB", point_step, row_step, width, height, flags)
+
+
+def pointcloud2_seeds():
+    lines, body = split_pcd(read("vlp16_indoor_room.pcd"))
+    step, n = point_step(lines), 40
+    vlp_fields = [field("x", 0, 7), field("y", 4, 7), field("z", 8, 7), field("intensity", 12, 2),
+                  field("return_type", 13, 2), field("channel", 14, 4), field("azimuth", 16, 7),
+                  field("elevation", 20, 7), field("distance", 24, 7), field("time_stamp", 28, 6)]
+    write("fuzz_pointcloud2_view", "vlp16_40_points",
+          layout(vlp_fields[:8], step, step * n, n, 1, 0) + body[:step * n])
+    write("fuzz_pointcloud2_view", "vlp16_40_points_pff",
+          layout(vlp_fields[:8], step, step * n, n, 1, 2) + body[:step * n])
+    # The same points as big-endian float64 x y z in a 2 x 20 organized cloud with row padding.
+    rows = b""
+    for r in range(2):
+        row = b""
+        for c in range(20):
+            x, y, z = struct.unpack_from("<fff", body, (r * 20 + c) * step)
+            row += struct.pack(">ddd", x, y, z)
+        rows += row + b"\0" * 8
+    write("fuzz_pointcloud2_view", "f64_big_endian_organized",
+          layout([field("z", 16, 8), field("y", 8, 8), field("x", 0, 8)], 24, 24 * 20 + 8, 20, 2, 3) + rows)
+    # Kinect v2 x y z rgba, 16 points.
+    lines, body = split_pcd(read("kinect2_stairs_frontal.pcd"))
+    step, width = point_step(lines), 512
+    pts = body[(210 * width + 256) * step:(210 * width + 272) * step]
+    write("fuzz_pointcloud2_view", "kinect2_xyzrgba_16",
+          layout([field("x", 0, 7), field("y", 4, 7), field("z", 8, 7), field("rgba", 12, 6)], 16, 256, 16, 1, 2) + pts)
+    # Edge cases: empty, count > 1, missing z, wrong datatype, truncated data, zero height.
+    write("fuzz_pointcloud2_view", "empty_cloud", layout([field("x", 0, 7), field("y", 4, 7), field("z", 8, 7)], 12, 0, 0, 1, 0))
+    write("fuzz_pointcloud2_view", "count_3_normal",
+          layout([field("x", 0, 7), field("y", 4, 7), field("z", 8, 7), field("normal", 12, 7, 3)], 24, 48, 2, 1, 2)
+          + f32(1, 2, 0.3, 0, 0, 1, -1, 0.5, 0.1, 1, 0, 0))
+    write("fuzz_pointcloud2_view", "missing_z", layout([field("x", 0, 7), field("y", 4, 7)], 8, 8, 1, 1, 0) + f32(1, 2))
+    write("fuzz_pointcloud2_view", "int_xyz", layout([field("x", 0, 5), field("y", 4, 5), field("z", 8, 5)], 12, 12, 1, 1, 0) + bytes(12))
+    write("fuzz_pointcloud2_view", "truncated",
+          layout([field("x", 0, 7), field("y", 4, 7), field("z", 8, 7)], 12, 24, 2, 1, 0) + f32(1, 2, 3, 4, 5))
+    write("fuzz_pointcloud2_view", "nan_inf_points",
+          layout([field("x", 0, 7), field("y", 4, 7), field("z", 8, 7)], 12, 36, 3, 1, 2)
+          + f32(float("nan"), 1, 0.2, float("inf"), 0, 0.2, 1e38, -1e38, 0.2))
+
+
+# ------------------------------------------------------------- map_server
+def pgm_crop(data, x0, y0, w, h):
+    """A P5 crop of the willow map, keeping the 255 maxval."""
+    parts, pos = [], 2
+    while len(parts) < 3:
+        while data[pos:pos + 1].isspace():
+            pos += 1
+        if data[pos:pos + 1] == b"#":
+            pos = data.index(b"\n", pos) + 1
+            continue
+        start = pos
+        while data[pos:pos + 1].isdigit():
+            pos += 1
+        parts.append(int(data[start:pos]))
+    width, _, maxval = parts
+    raster = data[pos + 1:]
+    rows = b"".join(raster[(y0 + r) * width + x0:(y0 + r) * width + x0 + w] for r in range(h))
+    return w, h, maxval, rows
+
+
+def map_seed(name, yaml, pgm):
+    yaml = yaml.encode()
+    write("fuzz_map_server", name, struct.pack("<H", len(yaml)) + yaml + pgm)
+
+
+def map_seeds():
+    yaml = read("willow-2010-02-18-0.10.yaml").decode()
+    yaml = yaml.replace("willow-2010-02-18-0.10.pgm", "map.pgm")
+    willow = read("willow-2010-02-18-0.10.pgm")
+    # A 24 x 16 corner of the office: free, unknown and occupied pixels.
+    w, h, maxval, rows = pgm_crop(willow, 150, 300, 24, 16)
+    assert len(set(rows)) > 3
+    p5 = b"P5\n# cropped from willow-2010-02-18-0.10.pgm\n%d %d\n%d\n" % (w, h, maxval) + rows
+    map_seed("willow_crop_trinary", yaml, p5)
+    map_seed("willow_crop_scale_negate", yaml.replace("negate: 0", "negate: 1") + "mode: scale\n", p5)
+    ascii_rows = "\n".join(" ".join(str(v) for v in rows[r * w:(r + 1) * w]) for r in range(h))
+    p2 = ("P2\n%d %d\n%d\n" % (w, h, maxval) + ascii_rows + "\n").encode()
+    map_seed("willow_crop_p2_raw", yaml + "mode: raw\n", p2)
+    quoted = ("image: \"map.pgm\"  # quoted\nresolution: 0.05\norigin: [-12.5, -3.25, 1.5707963]\n"
+              "negate: false\noccupied_thresh: 0.9\nfree_thresh: 0.1\nmode: 'trinary'\n")
+    map_seed("quoted_values", quoted, p5)
+    # A 16-bit image cut from the Kinect depth PGM (big-endian samples).
+    depth = read("kinect_grabber_depth_mm.pgm")
+    header_end = depth.index(b"65535\n") + 6
+    raster = depth[header_end:]
+    rows16 = b"".join(raster[(240 + r) * 1280 + 640:(240 + r) * 1280 + 640 + 16] for r in range(6))
+    map_seed("depth16_crop", yaml, b"P5 8 6 65535\n" + rows16)
+    map_seed("missing_image_key", "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n", b"P5 1 1 255\n\x00")
+    map_seed("one_pixel", yaml, b"P5\n1 1\n255\n\xfe")
+
+
+# ------------------------------------------------------------ CARMEN logs
+def carmen_seeds():
+    text = read("mit-csail.clf").decode()
+    lines = text.split("\n")
+    comments = [l for l in lines if l.startswith("#")]
+    flaser = [l for l in lines if l.startswith("FLASER")]
+    write("fuzz_carmen_log", "head_2_flaser", b"\0" + ("\n".join(comments[:3] + flaser[:2]) + "\n").encode())
+    write("fuzz_carmen_log", "flaser_1000", b"\0" + (flaser[1000] + "\n").encode())
+    # An ODOM line from a FLASER's odometry fields, a PARAM line, blank lines and CRLF.
+    words = flaser[0].split()
+    n = int(words[1])
+    odom = "ODOM %s %s %s 0.25 -0.1 0 %s %s %s" % (words[n + 5], words[n + 6], words[n + 7], words[n + 8], words[n + 9], words[n + 10])
+    mixed = "PARAM robot_front_laser_max 81.9\n\n%s\r\n%s\nSYNC 1\n" % (odom, " ".join(words[:2] + words[2:2 + n] + words[2 + n:]))
+    write("fuzz_carmen_log", "odom_param_mixed", b"\0" + mixed.encode())
+    write("fuzz_carmen_log", "short_flaser",
+          b"\0FLASER 5 1.0 2.5 81.91 -1 0.0 1 2 0.5 1 2 0.5 1288971620.0 nohost 0.01\n")
+    write("fuzz_carmen_log", "options_270deg", b"\1" + f64(1.5 * math.pi, 30.0, 0.1)
+          + b"FLASER 3 0.5 40 29.9 0 0 0 0 0 0 1.0 h 2.0\nODOM 0 0 0 0 0 0 1.5 h 2.5\n")
+    write("fuzz_carmen_log", "bad_count", b"\0FLASER 2.5 1 2 3 4 5 6 7 8 9 10 11 12\n")
+
+
+# ------------------------------------------------------------ depth image
+def pff_mask(**fields):
+    order = ["robot_height_m", "pose", "matrix", "floor_tolerance_m", "min_obstacle_height_m", "hole_depth_m",
+             "fov_deg", "resolution_deg", "range_min_m", "range_max_m", "detect_holes", "min_hole_points",
+             "wall_policy", "fixed_wall_distance_m", "no_return"]
+    mask, payload = 0, b""
+    for bit, name in enumerate(order):
+        if name not in fields:
+            continue
+        mask |= 1 << bit
+        v = fields[name]
+        if name == "pose":
+            payload += f32(*v)
+        elif name in ("detect_holes", "wall_policy", "no_return"):
+            payload += bytes([v])
+        elif name == "min_hole_points":
+            payload += struct.pack("<I", v)
+        else:
+            payload += f32(v)
+    return struct.pack("<H", mask) + payload
+
+
+OPTICAL_POSE = (0.0, 0.0, 0.55, -math.pi / 2, 0.0, -math.pi / 2)
+
+
+def depth_seeds():
+    depth = read("kinect_grabber_depth_mm.pgm")
+    raster = depth[depth.index(b"65535\n") + 6:]
+
+    def sample(w, h):
+        step_x, step_y = 640 // w, 480 // h
+        out = []
+        for r in range(h):
+            for c in range(w):
+                (v,) = struct.unpack_from(">H", raster, ((r * step_y) * 640 + c * step_x) * 2)
+                out.append(v)
+        return out
+
+    def intrinsics(w, h, flags, k=1.0):
+        scale = w / 640.0
+        return bytes([w - 1, h - 1, flags]) + f32(525 * scale, 525 * scale, 0.5, 0.5, 0.001 * k, 0.5, 5.0)
+
+    w, h = 32, 24
+    pixels = sample(w, h)
+    u16 = struct.pack("<%dH" % len(pixels), *pixels)
+    fl = f32(*[v * 0.001 for v in pixels])
+    write("fuzz_depth_image", "kinect_32x24_u16", intrinsics(w, h, 1) + pff_mask(pose=OPTICAL_POSE) + u16)
+    write("fuzz_depth_image", "kinect_32x24_float",
+          intrinsics(w, h, 5) + pff_mask(pose=OPTICAL_POSE, fov_deg=60.0, resolution_deg=0.5) + fl)
+    write("fuzz_depth_image", "kinect_32x24_levelled",
+          intrinsics(w, h, 3) + pff_mask(pose=OPTICAL_POSE) + f32(0.4, -9.7, 1.2) + u16)
+    w, h = 64, 48
+    pixels = sample(w, h)
+    write("fuzz_depth_image", "kinect_64x48_stairs_params",
+          intrinsics(w, h, 1) + pff_mask(pose=OPTICAL_POSE, robot_height_m=0.3, wall_policy=1, no_return=1,
+                                        min_hole_points=1) + struct.pack("<%dH" % len(pixels), *pixels))
+    write("fuzz_depth_image", "one_pixel", bytes([0, 0, 1]) + f32(1, 1, 0.5, 0.5, 0.001, 0, 10) + pff_mask() + b"\xe8\x03")
+    write("fuzz_depth_image", "bad_cx", bytes([7, 7, 0]) + f32(100, 100, 50, 3.5, 0.001, 0.5, 5) + pff_mask() + b"\x10\x10")
+
+
+# ----------------------------------------------------------- PFF params
+def pff_seeds():
+    lines, body = split_pcd(read("vlp16_indoor_room.pcd"))
+    step = point_step(lines)
+    xyz = b"".join(body[p * step:p * step + 12] for p in range(0, 14831, 58))  # 256 points around the room
+    write("fuzz_pff_params", "vlp16_defaults", pff_mask() + b"\0" + xyz)
+    write("fuzz_pff_params", "vlp16_paper_params",
+          pff_mask(robot_height_m=0.4, pose=(0.0, 0.0, 0.45, 0.0, 0.0, 0.0), fov_deg=180.0, resolution_deg=1.0,
+                   range_max_m=8.0) + b"\0" + xyz)
+    write("fuzz_pff_params", "vlp16_levelled", pff_mask(detect_holes=0, no_return=2) + b"\1" + f32(0.3, -0.2, 9.7) + xyz)
+    lines, body = split_pcd(read("kinect2_stairs_frontal.pcd"))
+    step = point_step(lines)
+    stairs = b"".join(body[p * step:p * step + 12] for p in range(0, 512 * 424, 829))
+    write("fuzz_pff_params", "kinect2_stairs_holes",
+          pff_mask(pose=OPTICAL_POSE, wall_policy=1, min_hole_points=1, hole_depth_m=0.05) + b"\0" + stairs)
+    write("fuzz_pff_params", "nan_inf_cloud", pff_mask() + b"\0" + f32(
+        float("nan"), 0, 0, float("inf"), 1, 0, 0, float("-inf"), 0.1, 3e38, 3e38, 0.2, 1e-30, 1e-30, 0.1, 1, 0, 0.2))
+    write("fuzz_pff_params", "raw_matrix_not_rotation", struct.pack("<H", 4) + f32(1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0.4) + b"\0" + f32(1, 0, 0.2))
+    write("fuzz_pff_params", "fine_bins", pff_mask(resolution_deg=0.05) + b"\0" + xyz[:120])
+
+
+# ----------------------------------------------------------------- floors
+def floors_seeds():
+    def delta(target, dt_ms, dv, repeat=1):
+        return bytes([target | ((repeat - 1) << 3)]) + struct.pack("<hh", dt_ms, dv)
+
+    def raw(target, t, v):
+        return bytes([target | 4]) + f64(t, v)
+
+    header = struct.pack("<II", 0, 0)
+    # 10 Hz barometer: still, 3 m up the stairs (-35 Pa over 12 s), still, back down, with +-1 Pa noise.
+    trace = raw(0, 1000.0, 101325.0)
+    for phase, (seconds, rate) in enumerate([(40, 0.0), (12, -35.0 / 12), (40, 0.0), (12, 35.0 / 12), (30, 0.0)]):
+        for k in range(seconds * 10 // 2):
+            trace += delta(0, 100, int(round(rate + 10)), 1) + delta(0, 100, int(round(rate - 10)), 1)
+    write("fuzz_floors", "baro_stairs_up_down", header + trace)
+    # 50 Hz accelerometer: rest, +1 m/s^2 for 2 s, cruise 6 s, -1 m/s^2 for 2 s, rest; the
+    # barometer at 10 Hz falls 12 Pa per metre climbed, fed second by second between the samples.
+    ride = raw(1, 0.0, 9.81) + raw(2, 0.0, 101325.0)
+    level = 0
+    for seconds, acc_mm, pa_per_tick in [(6, 0, 0), (2, 1000, -12), (6, 0, -24), (2, -1000, -12), (6, 0, 0)]:
+        ride += delta(1, 20, acc_mm - level) + delta(1, 20, 0, 32) + delta(1, 20, 0, 17)
+        level = acc_mm
+        ride += delta(2, 100, pa_per_tick, 10)
+        for _ in range(seconds - 1):
+            ride += delta(1, 20, 0, 32) + delta(1, 20, 0, 18) + delta(2, 100, pa_per_tick, 10)
+    write("fuzz_floors", "elevator_ride", header + ride)
+    # Bad samples: NaN, inf, backwards and repeated time, out of range, a gap, a stuck sensor, resets.
+    bad = (raw(0, 1.0, 101325.0) + raw(0, float("nan"), 101325.0) + raw(0, 2.0, float("inf")) + raw(0, 0.5, 101325.0)
+           + raw(0, 2.0, 1e9) + raw(0, 100.0, 101320.0) + delta(0, 100, 0, 32) * 30 + bytes([3 | 4]) + bytes([3])
+           + raw(1, 5.0, float("-inf")) + raw(1, 5.0, 9.8) + raw(1, 5.0, 9.8) + raw(1, 10.0, 200.0) + delta(1, 1, 0, 32) * 200
+           + raw(2, 5.0, float("nan")))
+    write("fuzz_floors", "bad_samples", header + bad)
+    # Parameters from the input: a 1 s window at 1000 Hz history, 2 floors; elevator at 10 kHz max rate.
+    params = struct.pack("<I", (1 << 1) | (1 << 14) | (1 << 19)) + f64(1.0, 1000.0) + struct.pack("<H", 2)
+    params += struct.pack("<I", (1 << 11) | (1 << 12)) + f64(20.0, 10000.0)
+    write("fuzz_floors", "params_extremes", params + trace[:2000] + ride[:2000])
+
+
+# ------------------------------------------------------------- frontiers
+def frontier_seed(name, w, h, cells, median=3, min_cells=3, flags=0, polygon=(), thresholds=None, edits=b""):
+    out = bytes([w - 1, h - 1, median, min_cells, flags])
+    if thresholds:
+        out += f32(*thresholds)
+    out += bytes([len(polygon)])
+    for x, y in polygon:
+        out += f64(x, y) if flags & 2 else struct.pack("<bb", x, y)
+    out += struct.pack("<%db" % len(cells), *cells)
+    write("fuzz_frontiers", name, out + edits)
+
+
+def frontier_seeds():
+    willow = read("willow-2010-02-18-0.10.pgm")
+
+    def ros_cells(x0, y0, w, h):
+        _, _, _, rows = pgm_crop(willow, x0, y0, w, h)
+        cells = []
+        for j in range(h):  # grid row j is image row h - 1 - j
+            for i in range(w):
+                v = rows[(h - 1 - j) * w + i]
+                p = (255 - v) / 255.0
+                cells.append(100 if p > 0.65 else (0 if p < 0.196 else -1))
+        return cells
+
+    edit = lambda i, j, w, h, v: struct.pack("<BBBBb", i, j, w, h, v)
+    cells = ros_cells(130, 280, 64, 64)
+    assert -1 in cells and 0 in cells and 100 in cells
+    frontier_seed("willow_64x64", 64, 64, cells, edits=edit(10, 10, 7, 7, 0) + edit(40, 5, 3, 6, 100) + edit(0, 0, 1, 1, -1))
+    frontier_seed("willow_64x64_median5_area", 64, 64, cells, median=5, polygon=[(-2, -6), (50, -6), (40, 50), (-2, 30)],
+                  edits=edit(20, 20, 7, 2, 0) + edit(63, 63, 3, 3, 0))
+    cells = ros_cells(200, 250, 40, 24)
+    frontier_seed("willow_40x24_rotated_thresholds", 40, 24, cells, flags=5, thresholds=(0.3, 0.6), min_cells=1,
+                  edits=edit(5, 5, 4, 4, 50) + edit(30, 2, 7, 7, -1))
+    # Hand-made: an open room with a door to unknown space, 12 x 9.
+    room = []
+    for j in range(9):
+        for i in range(12):
+            wall = i in (0, 8) or j in (0, 8)
+            room.append(-1 if i > 8 else (0 if (not wall or (i == 8 and j == 4)) else 100))
+    frontier_seed("room_door", 12, 9, room, median=1, min_cells=1, edits=edit(9, 3, 2, 3, 0))
+    frontier_seed("self_intersecting_area", 12, 9, room, polygon=[(0, 0), (10, 10), (10, 0), (0, 10)])
+    frontier_seed("raw_double_area", 12, 9, room, flags=2, polygon=[(-1.0, -2.0), (1.5, -2.0), (1.0, 0.5)])
+    frontier_seed("one_cell", 1, 1, [0])
+
+
+def main():
+    if os.path.isdir(OUT):
+        shutil.rmtree(OUT)
+    pcd_seeds()
+    pointcloud2_seeds()
+    map_seeds()
+    carmen_seeds()
+    depth_seeds()
+    pff_seeds()
+    floors_seeds()
+    frontier_seeds()
+    total_files = total_bytes = 0
+    for target in sorted(os.listdir(OUT)):
+        files = os.listdir(os.path.join(OUT, target))
+        size = sum(os.path.getsize(os.path.join(OUT, target, f)) for f in files)
+        total_files += len(files)
+        total_bytes += size
+        print("%-24s %3d files %8d bytes" % (target, len(files), size))
+    print("%-24s %3d files %8d bytes" % ("total", total_files, total_bytes))
+
+
+if __name__ == "__main__":
+    main()
