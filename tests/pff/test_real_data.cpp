@@ -64,7 +64,8 @@ long bin_of(const PffParams& params, std::size_t beams, double x, double y) {
 /// written out by hand.
 std::vector<double> nearest_per_bin(const std::vector<Eigen::Vector3d>& base_points, const PffParams& params,
                                     std::size_t beams) {
-  const double z_low = params.min_obstacle_height_m, z_high = params.robot_height_m, range_min = params.range_min_m;
+  const double z_low = double(params.min_obstacle_height_m), z_high = double(params.robot_height_m),
+               range_min = double(params.range_min_m);
   std::vector<double> nearest(beams, std::numeric_limits<double>::infinity());
   for (const Eigen::Vector3d& p : base_points) {
     if (!(p.z() >= z_low && p.z() <= z_high)) continue;
