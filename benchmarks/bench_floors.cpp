@@ -15,7 +15,7 @@ namespace {
 
 using travkit::sim::TimedValue;
 
-/// The paper's 31-minute trace repeated to `samples` samples, times kept increasing.
+/// A trace of `period_s` [s] repeated to `samples` samples, times kept increasing.
 std::vector<TimedValue> repeat(const std::vector<TimedValue>& once, double period_s, std::size_t samples) {
   std::vector<TimedValue> out;
   out.reserve(samples);
@@ -38,7 +38,16 @@ const travkit::sim::FloorsTrace& elevator10() {
   return trace;
 }
 
-void per_sample(benchmark::State& state, std::size_t n) {
+/// Times `run(samples)`, `samples` being `once` repeated to state.range(0)
+/// samples, and reports it per sample; `run` returns what DoNotOptimize keeps.
+template <class Run>
+void time_per_sample(benchmark::State& state, const std::vector<TimedValue>& once, double period_s, Run run) {
+  const auto samples = repeat(once, period_s, std::size_t(state.range(0)));
+  for (auto _ : state) {
+    auto result = run(samples);
+    benchmark::DoNotOptimize(result);
+  }
+  const std::size_t n = samples.size();
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
   state.SetComplexityN(static_cast<std::int64_t>(n));
   state.counters["ns_per_sample"] = benchmark::Counter(
@@ -46,39 +55,33 @@ void per_sample(benchmark::State& state, std::size_t n) {
 }
 
 void BM_LowPass_Baseline(benchmark::State& state) {
-  const auto samples = repeat(paper31().pressure, paper31().duration_s, std::size_t(state.range(0)));
-  for (auto _ : state) {
+  time_per_sample(state, paper31().pressure, paper31().duration_s, [](const std::vector<TimedValue>& samples) {
     travkit::floors::LowPassFilter filter(0.1);
     double previous = samples.front().t_s, sum = 0.0;
     for (const TimedValue& s : samples) {
       sum += filter.update(s.value, s.t_s - previous);
       previous = s.t_s;
     }
-    benchmark::DoNotOptimize(sum);
-  }
-  per_sample(state, samples.size());
+    return sum;
+  });
 }
 
 void BM_FloorEstimator_Paper31(benchmark::State& state) {
-  const auto samples = repeat(paper31().pressure, paper31().duration_s, std::size_t(state.range(0)));
-  for (auto _ : state) {
+  time_per_sample(state, paper31().pressure, paper31().duration_s, [](const std::vector<TimedValue>& samples) {
     travkit::floors::BarometricFloorEstimator estimator;
     std::size_t events = 0;
     for (const TimedValue& s : samples) events += estimator.update(s.t_s, s.value).transition ? 1 : 0;
-    benchmark::DoNotOptimize(events);
-  }
-  per_sample(state, samples.size());
+    return events;
+  });
 }
 
 void BM_ElevatorDetector_Elevator10(benchmark::State& state) {
-  const auto samples = repeat(elevator10().acc_z, elevator10().duration_s, std::size_t(state.range(0)));
-  for (auto _ : state) {
+  time_per_sample(state, elevator10().acc_z, elevator10().duration_s, [](const std::vector<TimedValue>& samples) {
     travkit::floors::ElevatorDetector detector;
     std::size_t rides = 0;
     for (const TimedValue& s : samples) rides += detector.update(s.t_s, s.value).ride ? 1 : 0;
-    benchmark::DoNotOptimize(rides);
-  }
-  per_sample(state, samples.size());
+    return rides;
+  });
 }
 
 }  // namespace

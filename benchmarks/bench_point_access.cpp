@@ -45,6 +45,25 @@ travkit::PointCloud2Layout vlp16_layout(std::size_t n) {
 
 // Every benchmark sums x, y and z into three independent accumulators, so
 // each measures access cost rather than one long floating-point add chain.
+
+/// x + y + z over `cloud`, read through travkit::for_each_point.
+template <class Cloud>
+float sum_by_for_each(const Cloud& cloud) {
+  float sx = 0, sy = 0, sz = 0;
+  travkit::for_each_point(cloud, [&](std::size_t, float x, float y, float z) {
+    sx += x;
+    sy += y;
+    sz += z;
+  });
+  return sx + sy + sz;
+}
+
+/// One item per point, and the point count as N for Complexity().
+void count_points(benchmark::State& state) {
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.SetComplexityN(state.range(0));
+}
+
 void BM_StreamRead_StridedFloats(benchmark::State& state) {
   const auto points = make_points(static_cast<std::size_t>(state.range(0)));
   const float* raw = &points[0].x;
@@ -58,23 +77,13 @@ void BM_StreamRead_StridedFloats(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(sx + sy + sz);
   }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-  state.SetComplexityN(state.range(0));
+  count_points(state);
 }
 
 void BM_ForEachPoint_VectorOfStructs(benchmark::State& state) {
   const auto points = make_points(static_cast<std::size_t>(state.range(0)));
-  for (auto _ : state) {
-    float sx = 0, sy = 0, sz = 0;
-    travkit::for_each_point(points, [&](std::size_t, float x, float y, float z) {
-      sx += x;
-      sy += y;
-      sz += z;
-    });
-    benchmark::DoNotOptimize(sx + sy + sz);
-  }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-  state.SetComplexityN(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(sum_by_for_each(points));
+  count_points(state);
 }
 
 void BM_ForEachPoint_PointCloud2View(benchmark::State& state) {
@@ -83,16 +92,9 @@ void BM_ForEachPoint_PointCloud2View(benchmark::State& state) {
   const auto* bytes = reinterpret_cast<const std::uint8_t*>(points.data());
   for (auto _ : state) {
     const travkit::PointCloud2View view(layout, bytes, points.size() * sizeof(Vlp16LikePoint));
-    float sx = 0, sy = 0, sz = 0;
-    travkit::for_each_point(view, [&](std::size_t, float x, float y, float z) {
-      sx += x;
-      sy += y;
-      sz += z;
-    });
-    benchmark::DoNotOptimize(sx + sy + sz);
+    benchmark::DoNotOptimize(sum_by_for_each(view));
   }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-  state.SetComplexityN(state.range(0));
+  count_points(state);
 }
 
 // What a caller gets by indexing the view point by point (bounds check and
@@ -112,8 +114,7 @@ void BM_IndexedAt_PointCloud2View(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(sx + sy + sz);
   }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-  state.SetComplexityN(state.range(0));
+  count_points(state);
 }
 
 }  // namespace

@@ -133,11 +133,6 @@ Options parse_args(int argc, char** argv) {
   return o;
 }
 
-std::string one_line(std::string s) {
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  return s;
-}
-
 int run(const Options& o) {
   const travkit::localization::CarmenLog log = travkit::localization::read_carmen_log_file(o.log_path);
   if (log.lasers.empty()) travkit::detail::throw_error("CARMEN log '", o.log_path, "' has no FLASER line");
@@ -208,24 +203,8 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  try {
-    options = parse_args(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "amcl_log: %s\n", one_line(e.what()).c_str());
-    return 2;
-  }
-  if (options.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  try {
-    return run(options);
-  } catch (const travkit::Error& e) {  // unreadable or malformed log or map, invalid parameters
-    std::fprintf(stderr, "amcl_log: %s\n", one_line(e.what()).c_str());
-    return 2;
-  } catch (const std::exception& e) {  // an output file could not be written
-    std::fprintf(stderr, "amcl_log: %s\n", one_line(e.what()).c_str());
-    return 1;
-  }
+  return travkit_examples::run_main("amcl_log", travkit_examples::kInputErrors, [&] {
+    const Options options = parse_args(argc, argv);
+    return options.help ? travkit_examples::print_help(kHelp) : run(options);
+  });
 }

@@ -15,7 +15,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <exception>
 #include <string>
 
 #include <sys/stat.h>
@@ -135,7 +134,7 @@ std::string step_name(const std::string& dir, std::size_t step) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return travkit_examples::run_main("auto_mapping", travkit_examples::kPlainErrors, [&] {
     const Options options = parse(argc, argv);
     const travkit::sim::SceneWithInfo info =
         options.scene == "office" ? travkit::sim::office_scene() : travkit::sim::sales_floor_scene();
@@ -188,11 +187,5 @@ int main(int argc, char** argv) {
     std::printf("coverage=%.4f path_m=%.2f goals=%zu time_s=%.1f\n", cov.fraction(), result.path_m,
                 result.goals_m.size(), result.time_s);
     return result.ended_by_itself() ? 0 : 1;
-  } catch (const travkit_examples::UsageError& e) {
-    std::fprintf(stderr, "auto_mapping: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "auto_mapping: %s\n", e.what());
-    return 1;
-  }
+  });
 }

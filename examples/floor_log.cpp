@@ -338,35 +338,11 @@ int run(const Options& o) {
   return 0;
 }
 
-std::string one_line(std::string s) {
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  return s;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  try {
-    options = parse_args(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "floor_log: %s\n", one_line(e.what()).c_str());
-    return 2;
-  }
-  if (options.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  try {
-    return run(options);
-  } catch (const UsageError& e) {  // unreadable or malformed input
-    std::fprintf(stderr, "floor_log: %s\n", one_line(e.what()).c_str());
-    return 2;
-  } catch (const travkit::Error& e) {
-    std::fprintf(stderr, "floor_log: %s\n", one_line(e.what()).c_str());
-    return 2;
-  } catch (const std::exception& e) {  // an output file could not be written
-    std::fprintf(stderr, "floor_log: %s\n", one_line(e.what()).c_str());
-    return 1;
-  }
+  return travkit_examples::run_main("floor_log", travkit_examples::kInputErrors, [&] {
+    const Options options = parse_args(argc, argv);
+    return options.help ? travkit_examples::print_help(kHelp) : run(options);
+  });
 }

@@ -690,15 +690,6 @@ RgbImage render(const Options& o, const Filter& filter, const Cloud& cloud) {
 
 // ---------------------------------------------------------------- main
 
-/// One line for stderr: a message that quotes a malformed file may carry
-/// line breaks and other control bytes, shown as '?'.
-std::string one_line(std::string message) {
-  for (char& c : message) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = '?';
-  }
-  return message;
-}
-
 int run(const Options& o) {
   const LoadedCloud loaded = load(o);
   Filter filter(make_params(o));  // validates: travkit::Error names the bad field
@@ -715,30 +706,15 @@ int run(const Options& o) {
   return 0;
 }
 
+/// As kInputErrors, but a message that quotes a malformed cloud file shows
+/// its line breaks and other control bytes as '?'.
+constexpr travkit_examples::ErrorReport kErrors{2, travkit_examples::printable_line};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  try {
-    options = parse_args(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "pff_scan: %s\n", one_line(e.what()).c_str());
-    return 2;
-  }
-  if (options.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  try {
-    return run(options);
-  } catch (const UsageError& e) {  // the format could not be told from the name
-    std::fprintf(stderr, "pff_scan: %s\n", one_line(e.what()).c_str());
-    return 2;
-  } catch (const travkit::Error& e) {  // invalid parameters, unreadable or malformed input
-    std::fprintf(stderr, "pff_scan: %s\n", one_line(e.what()).c_str());
-    return 2;
-  } catch (const std::exception& e) {  // an output file could not be written
-    std::fprintf(stderr, "pff_scan: %s\n", one_line(e.what()).c_str());
-    return 1;
-  }
+  return travkit_examples::run_main("pff_scan", kErrors, [&] {
+    const Options options = parse_args(argc, argv);
+    return options.help ? travkit_examples::print_help(kHelp) : run(options);
+  });
 }

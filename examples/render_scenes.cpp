@@ -10,6 +10,7 @@
 
 #include <sys/stat.h>
 
+#include "cli.hpp"
 #include "png_writer.hpp"
 #include "travkit/sim/sim.hpp"
 #include "travkit/viz/viz.hpp"
@@ -73,17 +74,17 @@ RgbImage lidar_view(const travkit::sim::SceneWithInfo& info, std::size_t& points
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out = "demo-output/scenes";
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
-      out = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: render_scenes [--out DIR]\n");
-      return 2;
+  return travkit_examples::run_main("render_scenes", travkit_examples::kPlainErrors, [&] {
+    std::string out = "demo-output/scenes";
+    for (int i = 1; i < argc; ++i) {
+      if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+        out = argv[++i];
+      } else {
+        std::fprintf(stderr, "usage: render_scenes [--out DIR]\n");
+        return 2;
+      }
     }
-  }
-  ::mkdir(out.c_str(), 0755);
-  try {
+    ::mkdir(out.c_str(), 0755);
     for (const auto& info : {travkit::sim::fig6_static_scene(), travkit::sim::office_scene(),
                              travkit::sim::stairs_scene(), travkit::sim::sales_floor_scene()}) {
       std::size_t points = 0;
@@ -92,9 +93,6 @@ int main(int argc, char** argv) {
       std::printf("%-12s %5zu objects, VLP-16 cloud of %zu points -> %s/%s_{top,vlp16}.png\n", info.name.c_str(),
                   info.scene.size(), points, out.c_str(), info.name.c_str());
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "render_scenes: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -5,7 +5,6 @@
 //
 //   sales_floor_layers [--out DIR] [--seed N] [--no-noise] [--fast]
 #include <cstdio>
-#include <exception>
 #include <string>
 
 #include "cli.hpp"
@@ -34,7 +33,7 @@ much of its outline each layer holds and its position error.
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return travkit_examples::run_main("sales_floor_layers", travkit_examples::kPlainErrors, [&] {
     std::string out_dir = "demo-output/sales_floor";
     travkit::experiments::SalesFloorOptions options;
     bool help = false;
@@ -55,10 +54,7 @@ int main(int argc, char** argv) {
           if (flag == "--out") out_dir = value;
           if (flag == "--seed") options.seed = travkit_examples::parse_seed(flag, value);
         });
-    if (help) {
-      std::fputs(kHelp, stdout);
-      return 0;
-    }
+    if (help) return travkit_examples::print_help(kHelp);
     travkit_examples::make_dirs(out_dir);
     const travkit::experiments::SalesFloorResult r =
         travkit::experiments::run_sales_floor_layers(travkit::sim::sales_floor_scene(), options);
@@ -83,11 +79,5 @@ int main(int argc, char** argv) {
     }
     std::printf("pictures in %s\n", out_dir.c_str());
     return 0;
-  } catch (const travkit_examples::UsageError& e) {
-    std::fprintf(stderr, "sales_floor_layers: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sales_floor_layers: %s\n", e.what());
-    return 1;
-  }
+  });
 }

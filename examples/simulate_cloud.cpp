@@ -286,22 +286,13 @@ void simulate_lidar2d(const Options& o, const travkit::sim::SceneWithInfo& info)
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return travkit_examples::run_main("simulate_cloud", travkit_examples::kPlainErrors, [&] {
     const Options o = parse_args(argc, argv);
-    if (o.help) {
-      std::fputs(kHelp, stdout);
-      return 0;
-    }
+    if (o.help) return travkit_examples::print_help(kHelp);
     travkit::sim::SceneWithInfo info = make_scene(o.scene);
     if (o.pose) info.robot_start = *o.pose;
     if (!o.out.empty()) simulate_vlp16(o, info);
     if (!o.lidar2d_png.empty()) simulate_lidar2d(o, info);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "simulate_cloud: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "simulate_cloud: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

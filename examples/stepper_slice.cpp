@@ -6,7 +6,6 @@
 //   stepper_slice [--out DIR] [--x M --y M --z M] [--height M] [--no-quantise]
 #include <chrono>
 #include <cstdio>
-#include <exception>
 #include <string>
 #include <vector>
 
@@ -43,7 +42,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return travkit_examples::run_main("stepper_slice", travkit_examples::kPlainErrors, [&] {
     std::string out_dir = "demo-output/stepper";
     double x = 1.0, y = 4.0, z = 0.95;
     travkit::mapping::SliceParams slice;
@@ -65,10 +64,7 @@ int main(int argc, char** argv) {
           if (flag == "--z") z = double(travkit_examples::parse_float(flag, value));
           if (flag == "--height") slice.height_m = travkit_examples::parse_float(flag, value);
         });
-    if (help) {
-      std::fputs(kHelp, stdout);
-      return 0;
-    }
+    if (help) return travkit_examples::print_help(kHelp);
     travkit_examples::make_dirs(out_dir);
     const travkit::sim::SceneWithInfo room = travkit::sim::office_scene();
     const travkit::sensors::StepperLidarParams scanner;
@@ -122,11 +118,5 @@ int main(int argc, char** argv) {
     travkit_examples::write_png(out_dir + "/slice_truth.png", truth_picture.image());
     std::printf("pictures in %s\n", out_dir.c_str());
     return 0;
-  } catch (const travkit_examples::UsageError& e) {
-    std::fprintf(stderr, "stepper_slice: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "stepper_slice: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -6,7 +6,6 @@
 //   table4 [--out DIR] [--csv FILE] [--scene office|stairs|all] [--seed N]
 //          [--no-noise] [--robot-radius M] [--resolution M] [--vlp16-height M]
 #include <cstdio>
-#include <exception>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -67,7 +66,7 @@ void draw(const travkit::experiments::Table4Result& result, const travkit::exper
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return travkit_examples::run_main("table4", travkit_examples::kPlainErrors, [&] {
     std::string out_dir = "demo-output/table4", csv_path, scene_name = "all";
     travkit::experiments::Table4Options options;
     bool help = false;
@@ -91,10 +90,7 @@ int main(int argc, char** argv) {
           if (flag == "--resolution") options.resolution_m = double(travkit_examples::parse_float(flag, value));
           if (flag == "--vlp16-height") options.vlp16_height_m = travkit_examples::parse_float(flag, value);
         });
-    if (help) {
-      std::fputs(kHelp, stdout);
-      return 0;
-    }
+    if (help) return travkit_examples::print_help(kHelp);
     if (scene_name != "all" && scene_name != "office" && scene_name != "stairs") {
       throw UsageError("--scene: '" + scene_name + "' is not office, stairs or all");
     }
@@ -132,11 +128,5 @@ int main(int argc, char** argv) {
                 options.region_radius_m);
     std::printf("pictures in %s, table in %s\n", out_dir.c_str(), csv_path.c_str());
     return 0;
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "table4: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "table4: %s\n", e.what());
-    return 1;
-  }
+  });
 }

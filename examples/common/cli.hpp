@@ -1,19 +1,25 @@
 #pragma once
 // The command-line handling every example shares: --flag value and
-// --flag=value, switches, numbers checked to the last character, and one
-// error type that main turns into a one-line message and exit code 2.
+// --flag=value, switches, numbers checked to the last character, one error
+// type for a bad command line, and run_main, which turns what main's body
+// throws into a one-line message and an exit code.
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "travkit/core/error.hpp"
+
 namespace travkit_examples {
 
-/// A bad command line; main prints it as one line and exits with 2.
+/// A bad command line; run_main prints it as one line and exits with 2.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -89,6 +95,67 @@ void parse_flags(int argc, char** argv, OnSwitch&& on_switch, TakesValue&& takes
       throw UsageError("missing value for " + flag);
     }
     on_value(flag, value);
+  }
+}
+
+/// `message` as it was thrown.
+inline std::string as_thrown(std::string message) { return message; }
+
+/// `message` on one line: each line break becomes a space.
+inline std::string one_line(std::string message) {
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  return message;
+}
+
+/// `message` as one printable line: a message that quotes a malformed file
+/// may carry line breaks and other control bytes, shown as '?'.
+inline std::string printable_line(std::string message) {
+  for (char& c : message) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = '?';
+  }
+  return message;
+}
+
+/// How run_main reports an exception: the exit code of a travkit::Error and
+/// what becomes of the message before it is printed.
+struct ErrorReport {
+  int travkit_error_exit;              ///< exit code for a travkit::Error
+  std::string (*format)(std::string);  ///< the message as printed
+};
+
+/// Programs that read input files: a travkit::Error means a malformed input
+/// or invalid parameters, exit 2, and messages are kept on one line.
+inline constexpr ErrorReport kInputErrors{2, one_line};
+
+/// Programs that make their own input: any failure other than a bad command
+/// line exits 1, and messages are printed as thrown.
+inline constexpr ErrorReport kPlainErrors{1, as_thrown};
+
+/// Prints `help` on stdout and returns main's exit code for it, 0.
+inline int print_help(const char* help) {
+  std::fputs(help, stdout);
+  return 0;
+}
+
+/// The whole of an example's main: returns `body()`, or, when it throws, prints
+/// "program: message" on stderr (the message through `report.format`) and
+/// returns 2 for a UsageError, `report.travkit_error_exit` for a
+/// travkit::Error and 1 for any other std::exception (an output file that
+/// could not be written).
+template <class Body>
+int run_main(const char* program, const ErrorReport& report, Body&& body) {
+  const auto fail = [&](const std::exception& e, int exit_code) {
+    std::fprintf(stderr, "%s: %s\n", program, report.format(e.what()).c_str());
+    return exit_code;
+  };
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    return fail(e, 2);
+  } catch (const travkit::Error& e) {
+    return fail(e, report.travkit_error_exit);
+  } catch (const std::exception& e) {
+    return fail(e, 1);
   }
 }
 

@@ -6,18 +6,37 @@
 #include <limits>
 #include <vector>
 
-#include "floor_scoring.hpp"
 #include "travkit/sim/floors_paper_traces.hpp"
+#include "travkit/sim/floors_trace_scoring.hpp"
 
 using travkit::floors::BarometricFloorEstimator;
 using travkit::floors::FloorEstimatorParams;
 using travkit::floors::FloorState;
 using travkit::floors::FloorTransition;
 using travkit::floors::SampleStatus;
+using travkit::sim::FloorTransitionScore;
+using travkit::sim::FloorTruth;
 using travkit::sim::MoveKind;
 using travkit::sim::TimedValue;
 
 namespace {
+
+/// Runs `estimator` over the trace's pressure and keeps every transition.
+std::vector<FloorTransition> run(BarometricFloorEstimator& estimator, const std::vector<TimedValue>& pressure) {
+  std::vector<FloorTransition> events;
+  for (const TimedValue& sample : pressure) {
+    const auto estimate = estimator.update(sample.t_s, sample.value);
+    if (estimate.transition) events.push_back(*estimate.transition);
+  }
+  return events;
+}
+
+/// The stairs of a trace against the estimator's events (the traces here
+/// have no elevator).
+FloorTransitionScore score_stairs(const travkit::sim::FloorsTrace& trace, const std::vector<FloorTransition>& events,
+                           double late_s = 30.0) {
+  return travkit::sim::score_floor_transitions(trace, events, FloorTruth::kStairsOnly, late_s);
+}
 
 travkit::sim::FloorsTrace simulate(travkit::sim::FloorsTraceSpec spec) {
   spec.imu_rate_hz = 0.0;  // the barometer alone
@@ -26,7 +45,7 @@ travkit::sim::FloorsTrace simulate(travkit::sim::FloorsTraceSpec spec) {
 
 /// Share of samples, a window and more after arriving on a floor, whose
 /// reported floor is the id the scoring bound to the true level.
-double identification_rate(const travkit::sim::FloorsTrace& trace, const floors_test::Score& score) {
+double identification_rate(const travkit::sim::FloorsTrace& trace, const FloorTransitionScore& score) {
   BarometricFloorEstimator estimator;
   std::size_t steady = 0, right = 0;
   for (const TimedValue& sample : trace.pressure) {
@@ -67,8 +86,8 @@ TEST_CASE("paper 001's 31-minute trace: all 18 staircase traversals found, revis
   CAPTURE(noise_pa, drift_pa_per_hour, seed);
   const auto trace = simulate(travkit::sim::paper31_trace_spec(seed, noise_pa, drift_pa_per_hour));
   BarometricFloorEstimator estimator;
-  const auto events = floors_test::run(estimator, trace.pressure);
-  const floors_test::Score s = floors_test::score(trace, events);
+  const auto events = run(estimator, trace.pressure);
+  const FloorTransitionScore s = score_stairs(trace, events);
   REQUIRE(s.truth == 18);
   CHECK(s.missed == 0);
   // The issue allows one spurious transition per hour; docs/floors.md claims none here.
@@ -79,6 +98,26 @@ TEST_CASE("paper 001's 31-minute trace: all 18 staircase traversals found, revis
   CHECK(identification_rate(trace, s) > 0.97);
 }
 
+TEST_CASE("elevator rides are changes of floor to the barometer too", "[floors][estimator]") {
+  // The estimator sees any change of height, however fast: floor_log pairs
+  // these transitions with the accelerometer's rides.
+  const double noise_pa = GENERATE(1.0, 3.0, 10.0);
+  const std::uint64_t seed = GENERATE(1u, 2u);
+  CAPTURE(noise_pa, seed);
+  const auto trace = simulate(travkit::sim::elevator10_trace_spec(seed, noise_pa, 100.0));
+  BarometricFloorEstimator estimator;
+  const auto events = run(estimator, trace.pressure);
+  const FloorTransitionScore s = travkit::sim::score_floor_transitions(trace, events, FloorTruth::kStairsAndElevator);
+  REQUIRE(s.truth == 7);
+  CHECK(s.missed == 0);
+  CHECK(s.spurious == 0);
+  CHECK(s.ids_consistent);
+  CHECK(estimator.mixture().floors().size() == 7);  // levels 1, 5, 9, 3, 0, 7, 2
+  CHECK(s.max_height_error_m < 1.0);
+  // Scored on stairs alone, each of them would be spurious.
+  CHECK(score_stairs(trace, events).spurious == 7);
+}
+
 TEST_CASE("an hour of walking one floor reports no transition", "[floors][estimator]") {
   const double noise_pa = GENERATE(1.0, 3.0, 10.0);
   const double drift_pa_per_hour = GENERATE(-100.0, 100.0);
@@ -87,7 +126,7 @@ TEST_CASE("an hour of walking one floor reports no transition", "[floors][estima
   const auto trace = simulate(travkit::sim::flat_walk_trace_spec(seed, noise_pa, drift_pa_per_hour));
   REQUIRE(trace.duration_s >= 3600.0);
   BarometricFloorEstimator estimator;
-  const auto events = floors_test::run(estimator, trace.pressure);
+  const auto events = run(estimator, trace.pressure);
   CHECK(events.empty());
   CHECK(estimator.mixture().floors().size() == 1);
   // The drift offset followed the weather (100 Pa in the hour) to within a few pascals.
@@ -112,7 +151,7 @@ TEST_CASE("a floor revisited an hour later under 1 hPa/h drift keeps its id", "[
   const double storey_pa = travkit::floors::pressure_gradient_pa_per_m() * 3.5;
   REQUIRE(std::abs(drift_pa_per_hour * trace.duration_s / 3600.0) > 2.0 * storey_pa);
   BarometricFloorEstimator estimator;
-  const auto events = floors_test::run(estimator, trace.pressure);
+  const auto events = run(estimator, trace.pressure);
   REQUIRE(events.size() == 2);
   CHECK(events[0].new_floor);
   CHECK(events[1].to_floor == 0);
@@ -130,7 +169,7 @@ TEST_CASE("irregular timestamps at 1 to 20 Hz give the same detections", "[floor
   spec.timestamp_jitter = 0.9;  // intervals from 0.1 to 1.9 periods
   const auto trace = simulate(spec);
   BarometricFloorEstimator estimator;
-  const floors_test::Score s = floors_test::score(trace, floors_test::run(estimator, trace.pressure));
+  const FloorTransitionScore s = score_stairs(trace, run(estimator, trace.pressure));
   CHECK(s.missed == 0);
   CHECK(s.spurious == 0);
   CHECK(s.ids_consistent);
@@ -139,7 +178,7 @@ TEST_CASE("irregular timestamps at 1 to 20 Hz give the same detections", "[floor
 TEST_CASE("NaN, infinite and impossible pressures are ignored without a trace", "[floors][estimator][bad-input]") {
   const auto trace = simulate(travkit::sim::paper31_trace_spec(2, 3.0, 50.0));
   BarometricFloorEstimator clean, dirty;
-  const auto expected = floors_test::run(clean, trace.pressure);
+  const auto expected = run(clean, trace.pressure);
   std::vector<FloorTransition> events;
   std::size_t injected = 0;
   const double bad[] = {std::nan(""), std::numeric_limits<double>::infinity(), -1.0, 0.0, 2e5, 5e3};
@@ -165,7 +204,7 @@ TEST_CASE("NaN, infinite and impossible pressures are ignored without a trace", 
 TEST_CASE("duplicated and backward timestamps are rejected", "[floors][estimator][bad-input]") {
   const auto trace = simulate(travkit::sim::paper31_trace_spec(3, 3.0, 0.0));
   BarometricFloorEstimator clean, dirty;
-  const auto expected = floors_test::run(clean, trace.pressure);
+  const auto expected = run(clean, trace.pressure);
   std::vector<FloorTransition> events;
   std::size_t injected = 0;
   for (std::size_t k = 0; k < trace.pressure.size(); ++k) {
@@ -204,7 +243,7 @@ TEST_CASE("a gap of minutes restarts the window and re-identifies the floor", "[
   }
   CHECK(saw_unknown);
   CHECK(estimator.stats().gaps == 1);
-  const floors_test::Score s = floors_test::score(trace, events, over_transition ? 250.0 : 30.0);
+  const FloorTransitionScore s = score_stairs(trace, events, over_transition ? 250.0 : 30.0);
   CHECK(s.missed == 0);
   CHECK(s.spurious == 0);
   CHECK(s.ids_consistent);
@@ -238,7 +277,7 @@ TEST_CASE("a stuck sensor is reported, held, and re-identified when it moves aga
   }
   CHECK(stuck > 0);
   CHECK(estimator.stats().gaps == 1);
-  const floors_test::Score s = floors_test::score(trace, events, 200.0);
+  const FloorTransitionScore s = score_stairs(trace, events, 200.0);
   CHECK(s.missed == 0);
   CHECK(s.spurious == 0);
   CHECK(s.ids_consistent);
@@ -265,12 +304,12 @@ TEST_CASE("memory stays bounded: window capacity and floor count", "[floors][est
 TEST_CASE("reset forgets floors, drift and counts", "[floors][estimator]") {
   const auto trace = simulate(travkit::sim::paper31_trace_spec(1, 3.0, 100.0));
   BarometricFloorEstimator estimator;
-  const auto first = floors_test::run(estimator, trace.pressure);
+  const auto first = run(estimator, trace.pressure);
   estimator.reset();
   CHECK(estimator.mixture().floors().empty());
   CHECK(estimator.state() == FloorState::kUnknown);
   CHECK(estimator.stats().accepted == 0);
-  CHECK(same_events(floors_test::run(estimator, trace.pressure), first));
+  CHECK(same_events(run(estimator, trace.pressure), first));
 }
 
 TEST_CASE("the estimator rejects invalid parameters", "[floors][estimator]") {

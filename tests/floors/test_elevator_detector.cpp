@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "travkit/sim/floors_paper_traces.hpp"
+#include "travkit/sim/floors_trace_scoring.hpp"
 
 using travkit::floors::ElevatorDetector;
 using travkit::floors::ElevatorParams;
@@ -28,25 +29,15 @@ std::vector<ElevatorRide> run(ElevatorDetector& detector, const std::vector<Time
 }
 
 /// Every true ride has one detected ride overlapping it, of height within
-/// `tolerance` (relative), and no ride is left over.
+/// `tolerance` (relative) and start and end within 2 s, and no ride is left over.
 void check_rides(const travkit::sim::FloorsTrace& trace, const std::vector<ElevatorRide>& rides, double tolerance) {
-  std::size_t truth = 0;
-  std::vector<bool> used(rides.size(), false);
-  for (const auto& t : trace.transitions) {
-    if (t.kind != MoveKind::kElevator) continue;
-    ++truth;
-    bool found = false;
-    for (std::size_t k = 0; k < rides.size() && !found; ++k) {
-      if (used[k] || rides[k].t_end_s < t.t_start_s || rides[k].t_start_s > t.t_end_s) continue;
-      used[k] = found = true;
-      CAPTURE(t.t_start_s, t.height_m, rides[k].height_m);
-      CHECK(std::abs(rides[k].height_m - t.height_m) <= tolerance * std::abs(t.height_m));
-      CHECK(rides[k].t_start_s == Approx(t.t_start_s).margin(2.0));
-      CHECK(rides[k].t_end_s == Approx(t.t_end_s).margin(2.0));
-    }
-    CHECK(found);
-  }
-  CHECK(rides.size() == truth);
+  const travkit::sim::ElevatorRideScore s = travkit::sim::score_elevator_rides(trace, rides);
+  CAPTURE(s.truth, s.found, s.missed, s.spurious, s.max_height_error_m, s.max_height_error_ratio, s.max_time_error_s);
+  CHECK(s.truth > 0);
+  CHECK(s.missed == 0);
+  CHECK(s.spurious == 0);
+  CHECK(s.max_height_error_ratio <= tolerance);
+  CHECK(s.max_time_error_s <= 2.0);
 }
 
 /// Both streams in time order on one clock, as a logger interleaves them.

@@ -83,12 +83,9 @@ Errors track(const OccupancyGrid& map, const amcl_test::World& world, const Eige
   return e;
 }
 
-}  // namespace
-
-TEST_CASE("AMCL tracks a 100 m route in the office scene", "[localization][amcl]") {
-  const travkit::sim::SceneWithInfo office = travkit::sim::office_scene();
-  const OccupancyGrid map = amcl_test::scene_map(office);
-  const Errors e = track(map, amcl_test::scene_world(office.scene), {6.0, 3.2}, 1);
+/// What tracking a 100 m route means: the estimate stays within 10 cm and
+/// 3 deg RMS over more than 400 updates, where the odometry alone is lost.
+void require_tracked(const Errors& e) {
   INFO("updates " << e.updates << ", RMS " << e.rms_m << " m " << e.rms_deg << " deg, max " << e.max_m
                   << " m; odometry alone ends " << e.odometry_error_m << " m off");
   CHECK(e.odometry_error_m > 1.0);  // the odometry alone would be lost
@@ -97,27 +94,23 @@ TEST_CASE("AMCL tracks a 100 m route in the office scene", "[localization][amcl]
   REQUIRE(e.rms_deg <= 3.0);
 }
 
+}  // namespace
+
+TEST_CASE("AMCL tracks a 100 m route in the office scene", "[localization][amcl]") {
+  const travkit::sim::SceneWithInfo office = travkit::sim::office_scene();
+  const OccupancyGrid map = amcl_test::scene_map(office);
+  require_tracked(track(map, amcl_test::scene_world(office.scene), {6.0, 3.2}, 1));
+}
+
 TEST_CASE("AMCL tracks a 100 m route on the sales floor", "[localization][amcl]") {
   const travkit::sim::SceneWithInfo sales = travkit::sim::sales_floor_scene();
   const OccupancyGrid map = amcl_test::scene_map(sales);
-  const Errors e = track(map, amcl_test::scene_world(sales.scene), {1.0, 6.0}, 2);
-  INFO("updates " << e.updates << ", RMS " << e.rms_m << " m " << e.rms_deg << " deg, max " << e.max_m
-                  << " m; odometry alone ends " << e.odometry_error_m << " m off");
-  CHECK(e.odometry_error_m > 1.0);
-  REQUIRE(e.updates > 400);
-  REQUIRE(e.rms_m <= 0.10);
-  REQUIRE(e.rms_deg <= 3.0);
+  require_tracked(track(map, amcl_test::scene_world(sales.scene), {1.0, 6.0}, 2));
 }
 
 TEST_CASE("AMCL tracks a 100 m route on the real Willow Garage map", "[localization][amcl]") {
   const OccupancyGrid map = amcl_test::willow_map();
-  const Errors e = track(map, amcl_test::grid_world(map), {9.0, 30.0}, 3);
-  INFO("updates " << e.updates << ", RMS " << e.rms_m << " m " << e.rms_deg << " deg, max " << e.max_m
-                  << " m; odometry alone ends " << e.odometry_error_m << " m off");
-  CHECK(e.odometry_error_m > 1.0);
-  REQUIRE(e.updates > 400);
-  REQUIRE(e.rms_m <= 0.10);
-  REQUIRE(e.rms_deg <= 3.0);
+  require_tracked(track(map, amcl_test::grid_world(map), {9.0, 30.0}, 3));
 }
 
 TEST_CASE("AMCL with the omnidirectional model tracks a strafing base", "[localization][amcl]") {

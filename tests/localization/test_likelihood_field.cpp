@@ -89,6 +89,33 @@ TEST_CASE("likelihood field end points: subsampling and no-return beams", "[loca
   REQUIRE(points.size() == 1);
 }
 
+TEST_CASE("likelihood field end points: the first scan sizes the buffer for every selected beam",
+          "[localization][likelihood]") {
+  // A first scan with few hits (the robot starts with most of its view
+  // blocked closer than range_min) must not leave a buffer that the next,
+  // fuller scan has to grow: Amcl promises no allocation after its first
+  // scan. Regression: the buffer grew by push_back to the hits alone.
+  LikelihoodFieldParams params;
+  params.max_beams = 60;
+  const LikelihoodField field(room(), params);
+  LaserScan scan;
+  scan.angle_min = float(-kPi);
+  scan.angle_increment = float(2.0 * kPi / 360.0);
+  scan.range_min = 0.1f;
+  scan.range_max = 20.0f;
+  scan.ranges.assign(360, 0.05f);  // too close
+  for (std::size_t k = 0; k < 30; ++k) scan.ranges[k] = 1.0f;
+  std::vector<BeamEndpoint> points;
+  REQUIRE(field.endpoints(scan, Pose2{}, points) == 60);
+  REQUIRE(points.size() == 5);  // selected beams 0, 6, 12, 18, 24
+  REQUIRE(points.capacity() >= 60);
+  const BeamEndpoint* buffer = points.data();
+  scan.ranges.assign(360, 1.0f);
+  REQUIRE(field.endpoints(scan, Pose2{}, points) == 60);
+  REQUIRE(points.size() == 60);
+  REQUIRE(points.data() == buffer);  // not reallocated
+}
+
 TEST_CASE("likelihood field scores the true pose above displaced ones", "[localization][likelihood]") {
   const LikelihoodField field(room(), LikelihoodFieldParams{});
   // A 360-beam scan of the room's inner wall faces from (1.5, 1.2): ranges to x = 0.1, 3.9, y = 0.1, 2.9.

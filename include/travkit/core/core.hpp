@@ -1,5 +1,6 @@
 #pragma once
-// Umbrella header of travkit's core: errors, angles, poses, points, clouds, scans.
+// Umbrella header of travkit's core: errors, angles, poses, points, clouds, scans,
+// seeded random draws.
 #include "travkit/core/angles.hpp"
 #include "travkit/core/cloud_traits.hpp"
 #include "travkit/core/error.hpp"
@@ -7,3 +8,4 @@
 #include "travkit/core/point_traits.hpp"
 #include "travkit/core/pointcloud2_view.hpp"
 #include "travkit/core/pose.hpp"
+#include "travkit/core/seeded_random.hpp"

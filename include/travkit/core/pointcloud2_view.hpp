@@ -60,28 +60,28 @@ class FieldAccessor {
 
   /// `point` is the first byte of a point, already bounds-checked by the view.
   float read(const std::uint8_t* point) const noexcept {
-    unsigned char bytes[8];
-    // Clamped although the view only builds accessors for known datatypes
-    // (at most 8 bytes): the copy can never run past `bytes`.
-    const std::size_t size = std::min<std::size_t>(point_field_type_size(datatype_), sizeof bytes);
-    std::memcpy(bytes, point + offset_, size);
-    if (swap_) std::reverse(bytes, bytes + size);
+    const std::uint8_t* source = point + offset_;
     switch (static_cast<PointFieldType>(datatype_)) {
-      case PointFieldType::kInt8: return static_cast<float>(load<std::int8_t>(bytes));
-      case PointFieldType::kUInt8: return static_cast<float>(load<std::uint8_t>(bytes));
-      case PointFieldType::kInt16: return static_cast<float>(load<std::int16_t>(bytes));
-      case PointFieldType::kUInt16: return static_cast<float>(load<std::uint16_t>(bytes));
-      case PointFieldType::kInt32: return static_cast<float>(load<std::int32_t>(bytes));
-      case PointFieldType::kUInt32: return static_cast<float>(load<std::uint32_t>(bytes));
-      case PointFieldType::kFloat32: return load<float>(bytes);
-      case PointFieldType::kFloat64: return static_cast<float>(load<double>(bytes));
+      case PointFieldType::kInt8: return static_cast<float>(load<std::int8_t>(source));
+      case PointFieldType::kUInt8: return static_cast<float>(load<std::uint8_t>(source));
+      case PointFieldType::kInt16: return static_cast<float>(load<std::int16_t>(source));
+      case PointFieldType::kUInt16: return static_cast<float>(load<std::uint16_t>(source));
+      case PointFieldType::kInt32: return static_cast<float>(load<std::int32_t>(source));
+      case PointFieldType::kUInt32: return static_cast<float>(load<std::uint32_t>(source));
+      case PointFieldType::kFloat32: return load<float>(source);
+      case PointFieldType::kFloat64: return static_cast<float>(load<double>(source));
     }
     return std::numeric_limits<float>::quiet_NaN();
   }
 
  private:
+  // The byte count is the type's own, fixed at compile time, so no copy can
+  // run past the local buffer (a run-time size made aarch64 GCC warn).
   template <class T>
-  static T load(const unsigned char* bytes) noexcept {
+  T load(const std::uint8_t* source) const noexcept {
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, source, sizeof(T));
+    if (swap_) std::reverse(bytes, bytes + sizeof(T));
     T value;
     std::memcpy(&value, bytes, sizeof(T));
     return value;

@@ -113,13 +113,20 @@ class LikelihoodField {
   /// by the sensor at T_base_sensor on the robot: max_beams beams spread
   /// evenly (beam round(k (n - 1) / (m - 1))), of which those that are not
   /// hits are skipped: NaN, below range_min, +inf, or at or beyond
-  /// min(max_range_m, range_max). Allocates only when `out` must grow.
+  /// min(max_range_m, range_max). Allocates only when `out` has room for
+  /// fewer than the selected beams: it is grown to hold all of them, hits or
+  /// not, so after one scan no later scan of that size allocates, however
+  /// many more of its beams hit.
   /// Returns the number of beams selected before skipping.
   std::size_t endpoints(const LaserScan& scan, const Pose2& T_base_sensor, std::vector<BeamEndpoint>& out) const {
     out.clear();
     const std::size_t n = scan.ranges.size();
     if (n == 0) return 0;
     const std::size_t m = params_.max_beams == 0 ? n : std::min(n, std::size_t(params_.max_beams));
+    // Not left to push_back: growing to this scan's hits alone would make
+    // the next scan with more hits allocate (Amcl promises no allocation
+    // after its first scan).
+    out.reserve(m);
     const double max_range = std::min(double(scan.range_max), params_.max_range_m);
     const double inv_res = 1.0 / resolution_;
     for (std::size_t k = 0; k < m; ++k) {

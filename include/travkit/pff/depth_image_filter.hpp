@@ -14,6 +14,7 @@
 #include "travkit/pff/angle_bins.hpp"
 #include "travkit/pff/bin_accumulator.hpp"
 #include "travkit/pff/chunk_kernel.hpp"
+#include "travkit/pff/fast_atan2.hpp"
 #include "travkit/pff/frame_stats.hpp"
 #include "travkit/pff/params.hpp"
 #include "travkit/pff/point_transform.hpp"
@@ -25,17 +26,17 @@ namespace travkit::pff {
 /// PFF straight from a depth image, without building a cloud. Every pixel's
 /// ray is fixed, and in the scan frame (origin under the sensor) a point's
 /// horizontal angle does not depend on its depth, so the constructor
-/// computes once per pixel the ray's vertical component, its horizontal
-/// length and its angle bin (with the exact angle). A frame then costs, per
-/// pixel, a depth load, two multiplies for height and distance and the band
-/// tests: no trigonometry at all.
+/// computes once per pixel the ray's vertical component, its squared
+/// horizontal length and its angle bin (exact, see AngleBins). A frame then
+/// costs, per pixel, a depth load, three multiplies for height and squared
+/// distance and the band tests: no trigonometry, no square root.
 ///
 /// `params.T_base_sensor` is the pose of the camera's optical frame (z
 /// forward, x right, y down), e.g. T_base_camera * sensors::T_body_optical().
 /// Depth pixels that are 0, NaN, or outside the intrinsics' [range_min_m,
 /// range_max_m] are invalid (counted in dropped_invalid). Levelling with an
 /// IMU gravity vector rebuilds the tables whenever the rotation changes,
-/// which costs about one frame of the cloud path.
+/// which costs a few frames of the fixed-mount path (docs/benchmarks.md).
 class DepthImageFilter {
  public:
   /// \throw travkit::Error when params or intrinsics fail validate().
@@ -86,14 +87,53 @@ class DepthImageFilter {
     transform_ = t;
     const std::size_t n = rays_.size();
     vertical_.resize(n);
-    horizontal_.resize(n);
+    horizontal_squared_.resize(n);
     bin_.resize(n);
-    const Eigen::Matrix3f& r = t.rotation();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3f v = r * Eigen::Vector3f(rays_.ray_x()[i], rays_.ray_y()[i], 1.0f);
-      vertical_[i] = v.z();
-      horizontal_[i] = std::hypot(v.x(), v.y());
-      bin_[i] = bins_.exact_bin_of(v.x(), v.y());
+    // With IMU levelling this runs on every frame whose gravity reading
+    // changed, so it is written for speed: a branch-free pass per block that
+    // vectorises (squared lengths, so no sqrt; the fast angle),
+    // then the bins, where only pixels near a bin edge take the exact rule.
+    // Every bin is the one exact_bin_of would give.
+    const AngleBins::FastPath fast = bins_.fast_path();
+    Block& b = *block_;
+    for (std::size_t first = 0; first < n; first += kBlock) {
+      const std::size_t count = std::min(kBlock, n - first);
+      table_block(t.rotation(), first, count, b.z);
+      for (std::size_t i = 0; i < count; ++i) {
+        const float u = b.z[i];
+        std::uint32_t bin = fast.bin(u);
+        if (bin == AngleBins::kOutside) {
+          const Eigen::Vector3f v = ray_in_scan(t.rotation(), first + i);
+          // A non-finite ray (a degenerate focal length) has no direction.
+          bin = std::isfinite(v.x()) && std::isfinite(v.y()) ? bins_.bin_from_u(u, v.x(), v.y()) : AngleBins::kOutside;
+        }
+        bin_[first + i] = bin;
+      }
+    }
+  }
+
+  [[nodiscard]] Eigen::Vector3f ray_in_scan(const Eigen::Matrix3f& r, std::size_t i) const noexcept {
+    return r * Eigen::Vector3f(rays_.ray_x()[i], rays_.ray_y()[i], 1.0f);
+  }
+
+  /// Pixels [first, first + count): the rotated ray's vertical component
+  /// and squared horizontal length into the tables, its angle position into
+  /// `position`.
+  TRAVKIT_MULTIVERSION void table_block(const Eigen::Matrix3f& r, std::size_t first, std::size_t count,
+                                        float* __restrict position) noexcept {
+    const float r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2), r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
+    const float r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
+    const float angle_min = bins_.angle_min_f(), inv_increment = bins_.inv_increment_f();
+    const float* __restrict ray_x = rays_.ray_x() + first;
+    const float* __restrict ray_y = rays_.ray_y() + first;
+    float* __restrict vertical = vertical_.data() + first;
+    float* __restrict horizontal_squared = horizontal_squared_.data() + first;
+    for (std::size_t i = 0; i < count; ++i) {
+      const float x = r00 * ray_x[i] + r01 * ray_y[i] + r02;
+      const float y = r10 * ray_x[i] + r11 * ray_y[i] + r12;
+      vertical[i] = r20 * ray_x[i] + r21 * ray_y[i] + r22;
+      horizontal_squared[i] = x * x + y * y;
+      position[i] = (fast_atan2_lanes(y, x) - angle_min) * inv_increment + 0.5f;
     }
   }
 
@@ -122,7 +162,7 @@ class DepthImageFilter {
   struct Block {
     alignas(64) float depth[kBlock];
     alignas(64) float vertical[kBlock];    ///< padding for a last, partial block
-    alignas(64) float horizontal[kBlock];
+    alignas(64) float horizontal_squared[kBlock];
     alignas(64) std::int32_t code[kBlock];
     alignas(64) float d2[kBlock];
     alignas(64) float z[kBlock];
@@ -133,7 +173,7 @@ class DepthImageFilter {
     };
 
     TRAVKIT_MULTIVERSION void run(const Setup& s, const float* __restrict vertical_in,
-                                  const float* __restrict horizontal_in) noexcept {
+                                  const float* __restrict horizontal_squared_in) noexcept {
       const float tz = s.tz, depth_min = s.depth_min, depth_max = s.depth_max;
       const float range_min2 = s.range_min2, range_max2 = s.range_max2;
       const float min_obstacle = s.min_obstacle, robot_height = s.robot_height;
@@ -143,8 +183,7 @@ class DepthImageFilter {
       const auto choose = [](std::int32_t m, std::int32_t a, std::int32_t b) { return (m & a) | (~m & b); };
       for (std::size_t i = 0; i < kBlock; ++i) {
         const float d = depth[i];
-        const float planar = d * horizontal_in[i];
-        const float dist2 = planar * planar;
+        const float dist2 = d * d * horizontal_squared_in[i];
         const float height = d * vertical_in[i] + tz;
         // Zero is "no return" whatever the minimum depth (0 is allowed there).
         const std::int32_t valid =
@@ -182,16 +221,16 @@ class DepthImageFilter {
                              params_.detect_holes ? 6 : 4};
     for (std::size_t i = 0; i < count; ++i) b.depth[i] = static_cast<float>(depth[first + i]) * scale;
     const float* vertical = vertical_.data() + first;
-    const float* horizontal = horizontal_.data() + first;
+    const float* horizontal_squared = horizontal_squared_.data() + first;
     if (count < kBlock) {
       // The last block: pad so the kernel may read a whole block.
       std::fill(b.depth + count, b.depth + kBlock, 0.0f);
       std::copy(vertical, vertical + count, b.vertical);
-      std::copy(horizontal, horizontal + count, b.horizontal);
+      std::copy(horizontal_squared, horizontal_squared + count, b.horizontal_squared);
       vertical = b.vertical;
-      horizontal = b.horizontal;
+      horizontal_squared = b.horizontal_squared;
     }
-    b.run(setup, vertical, horizontal);
+    b.run(setup, vertical, horizontal_squared);
 
     std::uint32_t histogram[4][kPointCodes] = {};
     for (std::size_t i = 0; i < count; ++i) {
@@ -217,7 +256,7 @@ class DepthImageFilter {
   AngleBins bins_;
   PointTransform transform_;
   std::vector<float> vertical_;     ///< z of each pixel's ray in the scan frame, per metre of depth
-  std::vector<float> horizontal_;   ///< horizontal length of each pixel's ray, per metre of depth
+  std::vector<float> horizontal_squared_;  ///< squared horizontal length of each pixel's ray, per metre of depth
   std::vector<std::uint32_t> bin_;  ///< angle bin of each pixel, or AngleBins::kOutside
   BinAccumulator accumulator_;
   std::unique_ptr<Block> block_ = std::make_unique<Block>();

@@ -4,10 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <random>
 
-#include "travkit/core/angles.hpp"
 #include "travkit/core/error.hpp"
+#include "travkit/core/seeded_random.hpp"
 
 namespace travkit::sim {
 
@@ -50,44 +49,24 @@ struct RangeNoise {
   [[nodiscard]] static RangeNoise depth_camera_default() noexcept { return {true, 0.0, 0.0015, 0.0}; }
 };
 
-/// Draws range noise for one simulated sensor. The engine is std::mt19937_64,
-/// whose output the standard fixes; uniforms and normals are derived here
-/// (53-bit uniforms, Box-Muller) rather than by std::*_distribution, whose
-/// algorithms differ between standard libraries, so a seed gives the same
-/// draws everywhere (to the last bit where the libm agrees).
+/// Draws range noise for one simulated sensor from a SeededRandom (53-bit
+/// uniforms, Box-Muller normals, not std::*_distribution), so a seed gives
+/// the same draws everywhere (to the last bit where the libm agrees).
 class NoiseSource {
  public:
   /// \throw travkit::Error when the model fails validate().
-  NoiseSource(const RangeNoise& model, std::uint64_t seed) : model_(model), engine_(seed) { model.validate(); }
+  NoiseSource(const RangeNoise& model, std::uint64_t seed) : model_(model), random_(seed) { model.validate(); }
 
   [[nodiscard]] const RangeNoise& model() const noexcept { return model_; }
 
   /// Restarts the draws as if constructed with `seed`.
-  void reseed(std::uint64_t seed) noexcept {
-    engine_.seed(seed);
-    has_spare_ = false;
-  }
+  void reseed(std::uint64_t seed) noexcept { random_.reseed(seed); }
 
   /// Uniform in [0, 1).
-  [[nodiscard]] double uniform() noexcept {
-    constexpr double kTwoToMinus53 = 1.0 / 9007199254740992.0;
-    return static_cast<double>(engine_() >> 11) * kTwoToMinus53;
-  }
+  [[nodiscard]] double uniform() noexcept { return random_.uniform(); }
 
   /// Standard normal. Box-Muller yields two per pair of uniforms; the second is kept.
-  [[nodiscard]] double standard_normal() noexcept {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    const double u1 = 1.0 - uniform();  // (0, 1]: the log stays finite
-    const double u2 = uniform();
-    const double radius = std::sqrt(-2.0 * std::log(u1));
-    const double angle = 2.0 * kPi<double> * u2;
-    spare_ = radius * std::sin(angle);
-    has_spare_ = true;
-    return radius * std::cos(angle);
-  }
+  [[nodiscard]] double standard_normal() noexcept { return random_.standard_normal(); }
 
   /// Draws whether the next return is lost (probability dropout_probability).
   /// Draws nothing when the model is disabled or never drops.
@@ -108,9 +87,7 @@ class NoiseSource {
 
  private:
   RangeNoise model_;
-  std::mt19937_64 engine_;
-  double spare_ = 0.0;
-  bool has_spare_ = false;
+  SeededRandom random_;
 };
 
 /// perturb() through an optional source: exact when `noise` is null.

@@ -154,7 +154,7 @@ inline void validate(const Cylinder& c) {
   const Eigen::Matrix3d R_box_world = box.T_world_box.linear().transpose();
   const Eigen::Vector3d o = R_box_world * (ray.origin - box.T_world_box.translation());
   const Eigen::Vector3d d = R_box_world * ray.direction;
-  Eigen::Vector3d n_box;
+  Eigen::Vector3d n_box = Eigen::Vector3d::Zero();  // aarch64 GCC cannot see it is set when t is
   const std::optional<double> t = detail::intersect_box_local(o, d, box.half_extents, max_distance, &n_box);
   if (t && normal != nullptr) *normal = box.T_world_box.linear() * n_box;
   return t;

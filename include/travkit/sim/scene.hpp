@@ -125,7 +125,7 @@ class Scene {
       if (e.axis_aligned) {
         keep(detail::intersect_box_local(offset, ray.direction, e.box.half_extents, hit.distance, &n), n, e.id);
       } else {
-        Eigen::Vector3d n_box;
+        Eigen::Vector3d n_box = Eigen::Vector3d::Zero();  // aarch64 GCC cannot see it is set when t is
         const auto t = detail::intersect_box_local(e.R_box_world * offset, e.R_box_world * ray.direction,
                                                    e.box.half_extents, hit.distance, &n_box);
         keep(t, e.box.T_world_box.linear() * n_box, e.id);
