@@ -138,6 +138,38 @@ void BM_DepthToCloudThenPff_Camera60(benchmark::State& state) {
 }
 BENCHMARK(BM_DepthToCloudThenPff_Camera60);
 
+// Levelled by an IMU whose reading changes every frame, as on a moving
+// robot: the depth path rebuilds its per-pixel tables each time, the cloud
+// path transforms every point anyway.
+Eigen::Vector3f camera_gravity(const bench::Frame& f, benchmark::IterationCount i) {
+  const Eigen::Vector3f up = f.params.T_base_sensor.linear().transpose() * Eigen::Vector3f(0.0f, 0.0f, 9.81f);
+  return up + Eigen::Vector3f(i % 2 == 0 ? 0.02f : -0.02f, 0.0f, 0.0f);
+}
+
+void BM_PffDepthLevelled_Camera60(benchmark::State& state) {
+  const bench::Frame& f = frame(kCamera60_Stairs);
+  travkit::pff::DepthImageFilter filter(f.params, bench::camera_intrinsics());
+  benchmark::IterationCount i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(filter.process(f.depth_mm.data(), 640, 480, 0.0, camera_gravity(f, i++)).ranges.data());
+  report(state, f.depth_mm);
+}
+BENCHMARK(BM_PffDepthLevelled_Camera60);
+
+void BM_DepthToCloudThenPffLevelled_Camera60(benchmark::State& state) {
+  const bench::Frame& f = frame(kCamera60_Stairs);
+  const travkit::sensors::DepthRays rays(bench::camera_intrinsics());
+  travkit::pff::Filter filter(f.params);
+  std::vector<Eigen::Vector3f> cloud;
+  benchmark::IterationCount i = 0;
+  for (auto _ : state) {
+    travkit::sensors::back_project(rays, f.depth_mm.data(), 640, 480, cloud);
+    benchmark::DoNotOptimize(filter.process(cloud, 0.0, camera_gravity(f, i++)).ranges.data());
+  }
+  report(state, f.depth_mm);
+}
+BENCHMARK(BM_DepthToCloudThenPffLevelled_Camera60);
+
 // PFF's cost against cloud size: VLP-16 frames of the stairs room repeated
 // to N points, to show it is linear.
 void BM_Pff_Complexity(benchmark::State& state) {

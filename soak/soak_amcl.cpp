@@ -378,8 +378,8 @@ int main(int argc, char** argv) {
   verdict.check(tracked > 0 && max_m < kTrackingBoundM && max_deg < kTrackingBoundDeg,
                 "error below " + format(kTrackingBoundM, 2) + " m and " + format(kTrackingBoundDeg, 1) +
                     " deg outside the recovery windows");
-  verdict.check(rss.warm_kib() > 0 && rss.growth_kib() < kRssGrowthLimitKib,
-                "RSS growth after warm-up below " + std::to_string(kRssGrowthLimitKib) + " kiB");
+  verdict.check_resident(rss.warm_kib() > 0 && rss.growth_kib() < kRssGrowthLimitKib,
+                         "RSS growth after warm-up below " + std::to_string(kRssGrowthLimitKib) + " kiB");
   verdict.check(warm_updates > 0 && warm_allocations == 0, "no allocation inside update() after warm-up");
   verdict.check(updates > 1 && later_allocations == 0, "no allocation inside update() after the first (Amcl's promise)");
   return verdict.exit_code();

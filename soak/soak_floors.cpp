@@ -296,7 +296,7 @@ int main(int argc, char** argv) {
   verdict.check(ride_score.max_height_error_ratio <= 0.10, "detector: heights within 10 percent");
   verdict.check(ride_score.spurious == 0, "detector: no spurious ride");
   verdict.check(chunks > 1 && later_allocations == 0, "no allocation in the update loops after the warm-up chunk");
-  verdict.check(chunks > 1 && resident.warm_kib() > 0 && resident.growth_kib() < 1024 + records_kib,
-                "RSS grew by less than 1 MiB after the warm-up chunk, beyond the soak's own records");
+  verdict.check_resident(chunks > 1 && resident.warm_kib() > 0 && resident.growth_kib() < 1024 + records_kib,
+                         "RSS grew by less than 1 MiB after the warm-up chunk, beyond the soak's own records");
   return verdict.exit_code();
 }

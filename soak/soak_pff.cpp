@@ -134,8 +134,8 @@ void report(soak::Verdict& verdict, const char* name, const StreamResult& r, lon
   verdict.figure(std::string(name) + " RSS max kiB", r.memory.max_kib());
   verdict.check(r.allocations == 0,
                 std::string(name) + ": no allocation after warm-up (" + std::to_string(r.allocations) + ")");
-  verdict.check(r.memory.growth_kib() <= 256, std::string(name) + ": resident memory growth " +
-                                                  std::to_string(r.memory.growth_kib()) + " kiB <= 256 kiB");
+  verdict.check_resident(r.memory.growth_kib() <= 256, std::string(name) + ": resident memory growth " +
+                                                           std::to_string(r.memory.growth_kib()) + " kiB <= 256 kiB");
   verdict.check(r.changed_scans == 0, std::string(name) + ": every scan equals its warm-up scan (" +
                                           std::to_string(r.changed_scans) + " differ)");
   verdict.check(r.nan_scans == 0, std::string(name) + ": no NaN range (" + std::to_string(r.nan_scans) + " scans)");

@@ -17,7 +17,24 @@
 #include <utility>
 #include <vector>
 
+// AddressSanitizer keeps freed blocks in a quarantine and maps shadow
+// memory as pages are first touched, so resident memory says nothing about
+// the program's own use there; the plain builds judge it.
+#if defined(__SANITIZE_ADDRESS__)
+#define TRAVKIT_SOAK_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TRAVKIT_SOAK_ASAN 1
+#endif
+#endif
+
 namespace soak {
+
+#if defined(TRAVKIT_SOAK_ASAN)
+inline constexpr bool kResidentMemoryJudged = false;
+#else
+inline constexpr bool kResidentMemoryJudged = true;
+#endif
 
 /// [kiB] a field of /proc/self/status ("VmRSS", "VmHWM"); -1 where the
 /// file or the field is missing (not Linux). Read with open/read into a
@@ -141,6 +158,15 @@ class Verdict {
     std::ostringstream text;
     text << value;
     figure(name, text.str());
+  }
+  /// A check on resident memory: reported, but not judged under
+  /// AddressSanitizer (see kResidentMemoryJudged).
+  void check_resident(bool ok, const std::string& what) {
+    if (kResidentMemoryJudged) {
+      check(ok, what);
+    } else {
+      std::cout << "soak: " << program_ << ": SKIP " << what << " (not judged under AddressSanitizer)\n";
+    }
   }
   void check(bool ok, const std::string& what) {
     std::cout << "soak: " << program_ << ": " << (ok ? "PASS " : "FAIL ") << what << "\n";

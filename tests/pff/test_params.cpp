@@ -50,7 +50,12 @@ TEST_CASE("PffParams::validate names the field and its range", "[pff][params]") 
   p.resolution_deg = 0.0014f;
   REQUIRE_NOTHROW(p.validate());
   p.range_min_m = 0.0f;
-  fails_with("must satisfy 0 < range_min_m < range_max_m < inf");
+  fails_with("must satisfy 0.0001 <= range_min_m < range_max_m < inf");
+  p.range_min_m = 1e-20f;  // positive, but its square is 0 in float: a point above the sensor would pass
+  fails_with("range_min_m = 1e-20");
+  p.range_min_m = travkit::pff::PffParams::kMinRangeM;
+  REQUIRE_NOTHROW(p.validate());
+  p.range_min_m = 0.05f;
   p.range_max_m = 0.01f;
   fails_with("range_max_m = 0.01");
   p.min_hole_points = 0;

@@ -40,7 +40,7 @@ struct PffParams {
   // Horizontal filter (Fig. 3b) and angle bins (Fig. 5).
   float fov_deg = 360.0f;                ///< theta [deg] in (0, 360], centred on +x of the base
   float resolution_deg = 0.4f;           ///< R [deg] width of one angle bin, > 0
-  float range_min_m = 0.05f;             ///< [m] horizontal distance, > 0: nearer points are dropped
+  float range_min_m = 0.05f;             ///< [m] horizontal distance, >= kMinRangeM: nearer points are dropped
   float range_max_m = 30.0f;             ///< [m] horizontal distance: farther points are dropped
 
   // Stairs and holes (Fig. 4).
@@ -97,9 +97,12 @@ struct PffParams {
         double(resolution_deg) < 360.0 / double(kMaxBins - 1))
       throw_error("PffParams: resolution_deg = ", resolution_deg, " gives more than ", kMaxBins,
                   " bins; it must be >= ", 360.0 / double(kMaxBins - 1));
-    if (!(range_min_m > 0.0f && range_min_m < range_max_m) || !finite(range_max_m))
+    // The filters compare squared distances: a minimum below ~1e-19 m would
+    // square to 0 in float and let a point straight above the sensor through
+    // with range 0, so the floor is a practical one, far below any sensor's.
+    if (!(range_min_m >= kMinRangeM && range_min_m < range_max_m) || !finite(range_max_m))
       throw_error("PffParams: range_min_m = ", range_min_m, " and range_max_m = ", range_max_m,
-                  " must satisfy 0 < range_min_m < range_max_m < inf");
+                  " must satisfy ", kMinRangeM, " <= range_min_m < range_max_m < inf");
     if (detect_holes && min_hole_points == 0)
       throw_error("PffParams: min_hole_points = 0 must be >= 1");
     if (wall_policy == StairWallPolicy::kFixedDistance &&
@@ -121,6 +124,8 @@ struct PffParams {
   /// typo (1e-9 deg) cannot ask for gigabytes of bins, and every bin stays
   /// wider than the fast angle's error margin.
   static constexpr std::uint32_t kMaxBins = 1u << 18;
+  /// [m] smallest range_min_m: 0.1 mm, whose square is still a normal float.
+  static constexpr float kMinRangeM = 1e-4f;
 };
 
 }  // namespace travkit::pff
