@@ -28,19 +28,10 @@ using travkit::Pose2;
 
 struct SalesFloor {
   travkit::sim::SceneWithInfo scene = travkit::sim::sales_floor_scene();
-  travkit::mapping::OccupancyGrid map = travkit::sim::grid_covering(scene.area, 0.05, 0.1);
+  travkit::mapping::OccupancyGrid map = travkit::sim::lidar_truth_map(scene.scene, scene.area, 0.25);
   travkit::LaserScan scan;
   Pose2 robot{5.0, 8.0, 0.4};
   SalesFloor() {
-    travkit::sim::Rect r = scene.area;
-    r.x_min -= 0.1;
-    r.x_max += 0.1;
-    r.y_min -= 0.1;
-    r.y_max += 0.1;
-    travkit::sim::GroundTruthBand band;
-    band.z_low_m = band.z_high_m = 0.25;
-    band.require_level_floor = false;
-    travkit::sim::fill_ground_truth(scene.scene, r, band, map);
     travkit::sensors::Lidar2dParams lidar;  // 360 beams, 1 deg
     lidar.mount_height_m = 0.25f;
     travkit::sim::simulate_scan(scene.scene, robot, lidar, nullptr, scan);

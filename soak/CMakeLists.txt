@@ -4,6 +4,7 @@
 function(travkit_add_soak name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE travkit::travkit travkit_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   if(TRAVKIT_BUILD_TESTS)
     add_test(NAME ${name}_quick COMMAND ${name} --quick)
     set_tests_properties(${name}_quick PROPERTIES LABELS soak)

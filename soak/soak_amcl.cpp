@@ -74,18 +74,7 @@ constexpr float kDockHousingM = 0.05f;  // [m] below the LiDAR's range_min: "too
 // The map a 2D LiDAR at 0.25 m would build: the scene's ground truth over
 // the floor and its walls, 5 cm cells, as the AMCL bench and tests make it.
 OccupancyGrid known_map(const travkit::sim::SceneWithInfo& s) {
-  constexpr double kWallM = 0.1;
-  OccupancyGrid grid = travkit::sim::grid_covering(s.area, 0.05, kWallM);
-  travkit::sim::Rect r = s.area;
-  r.x_min -= kWallM;
-  r.x_max += kWallM;
-  r.y_min -= kWallM;
-  r.y_max += kWallM;
-  travkit::sim::GroundTruthBand band;
-  band.z_low_m = band.z_high_m = kLidarHeightM;
-  band.require_level_floor = false;
-  travkit::sim::fill_ground_truth(s.scene, r, band, grid);
-  return grid;
+  return travkit::sim::lidar_truth_map(s.scene, s.area, kLidarHeightM);
 }
 
 // A closed loop through the sales floor: along the south wall, up the east
@@ -271,7 +260,7 @@ int main(int argc, char** argv) {
       }
     }
 
-    const soak::AllocationWindow allocations;
+    const travkit_testing::AllocationWindow allocations;
     const auto t0 = std::chrono::steady_clock::now();
     const bool ran = amcl.update(odometry.reading(), scan, Pose2{});
     const auto t1 = std::chrono::steady_clock::now();

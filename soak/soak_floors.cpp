@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
       max_drift = std::max(max_drift, std::abs(spec.drift_pa_per_hour));
 
       // Only the update loops are counted and timed, not the simulation.
-      const soak::AllocationWindow estimator_window;
+      const travkit_testing::AllocationWindow estimator_window;
       const auto estimator_start = Clock::now();
       for (const TimedValue& p : trace.pressure) {
         const auto estimate = estimator.update(t0_s + p.t_s, p.value);
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
       const long long estimator_allocations = estimator_window.count();
 
       // Both streams into the detector in time order, as a logger interleaves them.
-      const soak::AllocationWindow detector_window;
+      const travkit_testing::AllocationWindow detector_window;
       const auto detector_start = Clock::now();
       std::size_t next = 0;
       const auto feed_pressure_until = [&](double t_s) {

@@ -111,7 +111,7 @@ StreamResult run_stream(long long frames, std::size_t distinct, ProcessFrame&& p
   std::vector<std::uint64_t> expected(distinct);
   for (std::size_t k = 0; k < distinct; ++k) expected[k] = fingerprint(process(k, static_cast<double>(k) * 0.1));
   result.memory.mark_warm();
-  const soak::AllocationWindow allocations;
+  const travkit_testing::AllocationWindow allocations;
   const soak::CpuTimer timer;
   for (long long i = static_cast<long long>(distinct); i < frames; ++i) {
     const std::size_t k = static_cast<std::size_t>(i) % distinct;

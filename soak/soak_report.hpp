@@ -160,12 +160,16 @@ class Verdict {
     figure(name, text.str());
   }
   /// A check on resident memory: reported, but not judged under
-  /// AddressSanitizer (see kResidentMemoryJudged).
+  /// AddressSanitizer (see kResidentMemoryJudged) or when the environment
+  /// sets TRAVKIT_SOAK_SKIP_RSS (scripts/test --arm does: under qemu-user,
+  /// /proc/self/status is the emulator's, whose code cache grows).
   void check_resident(bool ok, const std::string& what) {
-    if (kResidentMemoryJudged) {
-      check(ok, what);
-    } else {
+    if (!kResidentMemoryJudged) {
       std::cout << "soak: " << program_ << ": SKIP " << what << " (not judged under AddressSanitizer)\n";
+    } else if (std::getenv("TRAVKIT_SOAK_SKIP_RSS") != nullptr) {
+      std::cout << "soak: " << program_ << ": SKIP " << what << " (TRAVKIT_SOAK_SKIP_RSS is set)\n";
+    } else {
+      check(ok, what);
     }
   }
   void check(bool ok, const std::string& what) {

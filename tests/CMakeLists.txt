@@ -32,6 +32,8 @@ file(GLOB_RECURSE TRAVKIT_TEST_SOURCES CONFIGURE_DEPENDS
 add_executable(travkit_tests ${TRAVKIT_TEST_SOURCES} test_all_headers.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)
 target_link_libraries(travkit_tests PRIVATE travkit::travkit travkit_warnings travkit_catch_main)
+# support/: helpers shared with the soak programs (allocation counting).
+target_include_directories(travkit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(travkit_tests PRIVATE TRAVKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(travkit_tests)
 

@@ -49,18 +49,7 @@ inline travkit::sensors::Lidar2dParams lidar() {
 /// The map a 2D LiDAR at 0.25 m would have of a scene: its ground truth
 /// over the room and its walls, 5 cm cells.
 inline OccupancyGrid scene_map(const travkit::sim::SceneWithInfo& s) {
-  constexpr double kWall = 0.1;
-  OccupancyGrid grid = travkit::sim::grid_covering(s.area, 0.05, kWall);
-  travkit::sim::Rect r = s.area;
-  r.x_min -= kWall;
-  r.x_max += kWall;
-  r.y_min -= kWall;
-  r.y_max += kWall;
-  travkit::sim::GroundTruthBand band;
-  band.z_low_m = band.z_high_m = 0.25;
-  band.require_level_floor = false;
-  travkit::sim::fill_ground_truth(s.scene, r, band, grid);
-  return grid;
+  return travkit::sim::lidar_truth_map(s.scene, s.area, 0.25);
 }
 
 /// The Willow Garage map with every cell that is not free made occupied:

@@ -240,13 +240,27 @@ TEST_CASE("rays leaving the grid stop at its border", "[mapping][insertion]") {
   REQUIRE(grid.observed(0, 10));
   REQUIRE(grid.observed(19, 10));
   REQUIRE(grid.observed(10, 19));
-  // A sensor outside the grid still clears what its rays cross.
+  // A sensor outside the grid still clears what its rays cross. It sits on
+  // a row's centre line: on the row border y = 1.0 the last bit of the beam
+  // angle (-pi + 2 x pi/2 in float, and FMA on aarch64) decides the row.
   OccupancyGrid far(20, 20, 0.1);
   scan.ranges = {30.0f, 30.0f, 30.0f, 30.0f};
-  const auto outside = travkit::mapping::insert_scan(far, scan, Pose2{-1.0, 1.0, 0.0});
+  const auto outside = travkit::mapping::insert_scan(far, scan, Pose2{-1.0, 1.05, 0.0});
   REQUIRE(outside.beams_outside == 4);
   REQUIRE(far.observed(0, 10));
   REQUIRE(far.observed(19, 10));
+  // Entering by the far borders (x = w, y = h), whose border cells lie just
+  // outside the grid, the rays still clear the whole row and column.
+  OccupancyGrid right(20, 20, 0.1), top(20, 20, 0.1);
+  const auto from_right = travkit::mapping::insert_scan(right, scan, Pose2{3.0, 1.05, 0.0});
+  const auto from_top = travkit::mapping::insert_scan(top, scan, Pose2{1.05, 3.0, 0.0});
+  REQUIRE(from_right.beams_outside == 4);
+  REQUIRE(from_top.beams_outside == 4);
+  for (int k = 0; k < 20; ++k) {
+    CAPTURE(k);
+    REQUIRE(right.observed(k, 10));
+    REQUIRE(top.observed(10, k));
+  }
 }
 
 TEST_CASE("clear_from_m leaves the sensor's blind zone untouched", "[mapping][insertion]") {

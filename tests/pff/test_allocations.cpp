@@ -1,43 +1,12 @@
-// Counts heap allocations made while the filter runs. Replacing the global
-// operator new is program-wide; it only counts, so other tests are unaffected.
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// Counts heap allocations made while the filters run (the counter replaces
+// the global operator new for this test program; it only counts).
 #include <random>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "allocation_counter.hpp"
 #include "travkit/pff/filter.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// The replacement new takes memory from malloc, so its delete frees it;
-// GCC cannot see that pairing across the replacement.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
-// The array and nothrow forms are replaced too: every unaligned new and delete must
-// pair through malloc and free, or AddressSanitizer (rightly) reports an
-// operator new[] freed by our delete as a mismatch.
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 TEST_CASE("process() allocates nothing after the first frame", "[pff][allocation]") {
   std::mt19937 rng(3);
@@ -52,14 +21,14 @@ TEST_CASE("process() allocates nothing after the first frame", "[pff][allocation
   filter.process(frames[0]);
   const Eigen::Vector3f gravity(0.1f, -0.2f, 9.8f);
   filter.process(frames[0], 0.0, gravity);
-  const long before = g_allocations.load();
+  const travkit_testing::AllocationWindow allocations;
   for (int round = 0; round < 3; ++round) {
     for (std::size_t k = 1; k < frames.size(); ++k) {
       filter.process(frames[k], double(k));
       filter.process(frames[k], double(k), gravity);
     }
   }
-  CHECK(g_allocations.load() == before);
+  CHECK(allocations.count() == 0);
   CHECK(filter.stats().wall_bins > 0);  // the stair stage ran too
 }
 
@@ -87,7 +56,7 @@ TEST_CASE("DepthImageFilter::process() allocates nothing after the first frame",
   filter.process(frames[0].data(), k.width, k.height);
   filter.process(frames_m[0].data(), k.width, k.height);
   filter.process(frames[0].data(), k.width, k.height, 0.0, g1);
-  const long before = g_allocations.load();
+  const travkit_testing::AllocationWindow allocations;
   for (int round = 0; round < 2; ++round) {
     for (std::size_t f = 0; f < frames.size(); ++f) {
       filter.process(frames[f].data(), k.width, k.height, double(f));
@@ -96,6 +65,6 @@ TEST_CASE("DepthImageFilter::process() allocates nothing after the first frame",
       filter.process(frames_m[f].data(), k.width, k.height, double(f), g2);  // rebuilds the tables
     }
   }
-  CHECK(g_allocations.load() == before);
+  CHECK(allocations.count() == 0);
   CHECK(filter.stats().obstacle_points > 0);
 }

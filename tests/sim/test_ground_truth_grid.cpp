@@ -82,6 +82,24 @@ TEST_CASE("stairwells are blocked only when a level floor is required", "[sim][t
   CHECK(lidar.state(in_well->x(), in_well->y()) == CellState::kFree);
 }
 
+TEST_CASE("lidar_truth_map covers the room and its walls at the LiDAR's height", "[sim][truth]") {
+  const travkit::sim::SceneWithInfo office = travkit::sim::office_scene();
+  const OccupancyGrid map = travkit::sim::lidar_truth_map(office.scene, office.area, 0.25);
+  CHECK(map.resolution() == 0.05);
+  CHECK(map.width() == static_cast<int>(std::lround((office.area.width() + 0.2) / 0.05)));
+  CHECK(map.height() == static_cast<int>(std::lround((office.area.height() + 0.2) / 0.05)));
+  // The walls stand in the 10 cm ring, so the first cell inside the grid is
+  // occupied; the robot's start is free; nothing is left unknown.
+  CHECK(map.state(0, map.height() / 2) == CellState::kOccupied);
+  const auto start = map.world_to_cell(office.robot_start.x, office.robot_start.y);
+  REQUIRE(start);
+  CHECK(map.state(start->x(), start->y()) == CellState::kFree);
+  CHECK(count(map, CellState::kUnknown) == 0);
+  // At a height above every piece of furniture only the walls remain.
+  const OccupancyGrid high = travkit::sim::lidar_truth_map(office.scene, office.area, 1.9);
+  CHECK(count(high, CellState::kOccupied) < count(map, CellState::kOccupied));
+}
+
 TEST_CASE("bands and grid sizes are validated", "[sim][truth]") {
   GroundTruthBand band;
   band.z_low_m = 1.0;

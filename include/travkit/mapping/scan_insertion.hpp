@@ -169,8 +169,14 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
     const Eigen::Vector2d b = t1 < 1.0 ? Eigen::Vector2d(sensor + t1 * d) : end;
     const int end_i = static_cast<int>(std::floor(end.x()));
     const int end_j = static_cast<int>(std::floor(end.y()));
+    // A clipped ray starts on the border it enters by: at x = w or y = h
+    // that point's cell is just outside, and rounding (FMA on aarch64) can
+    // put an entry at x = 0 a hair outside too. Outside cells before the
+    // first inside one are skipped; one after it means the ray has left.
+    bool entered = false;
     traverse_cells(a, b, [&](int i, int j) {
-      if (!grid.contains(i, j)) return false;  // the clip's far end lies on the border
+      if (!grid.contains(i, j)) return !entered;
+      entered = true;
       const bool is_end = i == end_i && j == end_j;
       if (is_end && hit) {
         grid.update_hit(i, j);

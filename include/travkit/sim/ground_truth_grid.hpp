@@ -102,4 +102,24 @@ inline void fill_ground_truth(const Scene& scene, const Rect& area, const Ground
                                 Pose2{area.x_min - margin_m, area.y_min - margin_m, 0.0}, params);
 }
 
+/// The map a 2D LiDAR at `height_m` would have of a room: a grid of
+/// `resolution_m` over `area` and `wall_m` around it (where the walls
+/// stand), filled with the scene's ground truth at that one height and no
+/// floor check. What the AMCL tests, bench and soak localise against.
+/// \throw travkit::Error as grid_covering() does.
+[[nodiscard]] inline mapping::OccupancyGrid lidar_truth_map(const Scene& scene, const Rect& area, double height_m,
+                                                            double resolution_m = 0.05, double wall_m = 0.1) {
+  mapping::OccupancyGrid grid = grid_covering(area, resolution_m, wall_m);
+  Rect with_walls = area;
+  with_walls.x_min -= wall_m;
+  with_walls.x_max += wall_m;
+  with_walls.y_min -= wall_m;
+  with_walls.y_max += wall_m;
+  GroundTruthBand band;
+  band.z_low_m = band.z_high_m = height_m;
+  band.require_level_floor = false;
+  fill_ground_truth(scene, with_walls, band, grid);
+  return grid;
+}
+
 }  // namespace travkit::sim

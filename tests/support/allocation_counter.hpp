@@ -1,14 +1,14 @@
 #pragma once
-// Counts every heap allocation of the program, so a soak run can show that
-// a block allocates nothing per frame after warm-up. The replacement
-// operators below are program-wide definitions (the standard forbids them
-// inline): include this header in exactly one translation unit, the soak
-// program's main file.
+// Counts every heap allocation of the program, so a test or a soak run can
+// show that a block allocates nothing per frame after warm-up. The
+// replacement operators below are program-wide definitions (the standard
+// forbids them inline): include this header in exactly one translation unit
+// of a program. Counting only: other code in the program is unaffected.
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
-namespace soak {
+namespace travkit_testing {
 
 inline std::atomic<long long>& allocation_count() noexcept {
   static std::atomic<long long> count{0};
@@ -25,7 +25,7 @@ class AllocationWindow {
   long long start_;
 };
 
-}  // namespace soak
+}  // namespace travkit_testing
 
 // Every unaligned form is replaced, so each new pairs with its delete
 // through malloc and free (ASan reports a mixed pair as a mismatch).
@@ -33,13 +33,13 @@ class AllocationWindow {
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 #endif
 void* operator new(std::size_t size) {
-  soak::allocation_count().fetch_add(1, std::memory_order_relaxed);
+  travkit_testing::allocation_count().fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t size) { return operator new(size); }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  soak::allocation_count().fetch_add(1, std::memory_order_relaxed);
+  travkit_testing::allocation_count().fetch_add(1, std::memory_order_relaxed);
   return std::malloc(size == 0 ? 1 : size);
 }
 void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
