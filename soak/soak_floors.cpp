@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
   int level = 0;
   long long pressure_samples = 0, acc_samples = 0, warm_up_allocations = 0, later_allocations = 0;
   long long ride_pressure_rejected = 0;
-  Clock::duration estimator_time{}, detector_time{};
+  double estimator_ns = 0.0, detector_ns = 0.0;  // CPU time of the update loops
   const auto wall_start = Clock::now();
 
   for (long long chunk = 0; chunk < chunks; ++chunk) {
@@ -174,17 +174,17 @@ int main(int argc, char** argv) {
 
       // Only the update loops are counted and timed, not the simulation.
       const travkit_testing::AllocationWindow estimator_window;
-      const auto estimator_start = Clock::now();
+      const soak::CpuTimer estimator_timer;
       for (const TimedValue& p : trace.pressure) {
         const auto estimate = estimator.update(t0_s + p.t_s, p.value);
         if (estimate.transition) floor_events.push_back(*estimate.transition);
       }
-      estimator_time += Clock::now() - estimator_start;
+      estimator_ns += estimator_timer.elapsed_ns();
       const long long estimator_allocations = estimator_window.count();
 
       // Both streams into the detector in time order, as a logger interleaves them.
       const travkit_testing::AllocationWindow detector_window;
-      const auto detector_start = Clock::now();
+      const soak::CpuTimer detector_timer;
       std::size_t next = 0;
       const auto feed_pressure_until = [&](double t_s) {
         for (; next < trace.pressure.size() && !(trace.pressure[next].t_s > t_s); ++next) {
@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
         if (estimate.ride) rides.push_back(*estimate.ride);
       }
       feed_pressure_until(trace.duration_s);  // the rest of the chunk, before the next chunk's acceleration
-      detector_time += Clock::now() - detector_start;
+      detector_ns += detector_timer.elapsed_ns();
       const long long detector_allocations = detector_window.count();
 
       (chunk == 0 ? warm_up_allocations : later_allocations) += estimator_allocations + detector_allocations;
@@ -236,7 +236,7 @@ int main(int argc, char** argv) {
   const long records_kib = static_cast<long>(truth.capacity() * sizeof(TruthTransition) +
                                              floor_events.size() * sizeof(FloorTransition) +
                                              rides.size() * sizeof(ElevatorRide)) / 1024;
-  const auto per_update_ns = [](Clock::duration d, long long n) { return n > 0 ? 1e9 * seconds(d) / double(n) : 0.0; };
+  const auto per_update_ns = [](double ns, long long n) { return n > 0 ? ns / double(n) : 0.0; };
 
   verdict.figure("hours", t0_s / kHourS);
   verdict.figure("seed", seed);
@@ -276,9 +276,9 @@ int main(int argc, char** argv) {
   verdict.figure("peak RSS, traces included [kiB]", soak::peak_resident_kib());
   verdict.figure("allocations in the update loops, warm-up chunk", warm_up_allocations);
   verdict.figure("allocations in the update loops, after it", later_allocations);
-  verdict.figure("estimator ns per update", per_update_ns(estimator_time, pressure_samples));
-  verdict.figure("detector ns per update (pressure and acceleration)",
-                 per_update_ns(detector_time, pressure_samples + acc_samples));
+  verdict.figure("estimator CPU ns per update", per_update_ns(estimator_ns, pressure_samples));
+  verdict.figure("detector CPU ns per update (pressure and acceleration)",
+                 per_update_ns(detector_ns, pressure_samples + acc_samples));
   verdict.figure("wall time [s]", wall_s);
 
   verdict.check(es.accepted == std::size_t(pressure_samples) && ds.accepted == std::size_t(acc_samples) &&
