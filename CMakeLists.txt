@@ -44,6 +44,17 @@ target_include_directories(travkit INTERFACE
 target_compile_features(travkit INTERFACE cxx_std_17)
 target_link_libraries(travkit INTERFACE Eigen3::Eigen)
 
+# The simulator with ground truth (scenes, simulated sensors, the auto-mapping
+# loop) is a component of its own: travkit::travkit never puts its headers on
+# a user's include path, and find_package(travkit COMPONENTS sim) adds them.
+add_library(travkit_sim INTERFACE)
+add_library(travkit::sim ALIAS travkit_sim)
+set_target_properties(travkit_sim PROPERTIES EXPORT_NAME sim)
+target_include_directories(travkit_sim INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/travkit-sim>)
+target_link_libraries(travkit_sim INTERFACE travkit)
+
 # Optional adapters: each is looked for only when not switched OFF, and the
 # same functions build the targets here and in the installed package config.
 include(cmake/travkitComponents.cmake)
@@ -94,6 +105,11 @@ if(TRAVKIT_INSTALL)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(TARGETS travkit EXPORT travkitTargets)
   install(EXPORT travkitTargets NAMESPACE travkit:: DESTINATION ${TRAVKIT_CMAKE_DIR})
+  # The simulator in its own include root and export set, read by the
+  # package config only when the sim component is asked for.
+  install(DIRECTORY sim/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/travkit-sim)
+  install(TARGETS travkit_sim EXPORT travkitSimTargets)
+  install(EXPORT travkitSimTargets NAMESPACE travkit:: DESTINATION ${TRAVKIT_CMAKE_DIR})
   configure_package_config_file(cmake/travkitConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/travkitConfig.cmake
     INSTALL_DESTINATION ${TRAVKIT_CMAKE_DIR})

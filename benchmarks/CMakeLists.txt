@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 # type; nothing CPU-specific (-march) is added, robots run on other CPUs.
 function(travkit_add_benchmark name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE travkit::travkit travkit_warnings benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE travkit::travkit travkit::sim travkit_warnings benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
 travkit_add_benchmark(bench_point_access bench_point_access.cpp)

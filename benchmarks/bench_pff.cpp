@@ -72,8 +72,8 @@ void run_stream(benchmark::State& state, const Cloud& cloud) {
 template <class Cloud>
 void run_naive(benchmark::State& state, const Row& row, const Cloud& cloud) {
   const travkit::pff::PffParams& p = frame(row).params;
-  const Eigen::Matrix3d R = p.T_base_sensor.linear().cast<double>();
-  const double h = double(p.T_base_sensor.translation().z());
+  const Eigen::Matrix3d R = p.T_base_sensor.linear();
+  const double h = p.T_base_sensor.translation().z();
   const double angle_min = -travkit::deg_to_rad(double(p.fov_deg)) / 2, increment = travkit::deg_to_rad(double(p.resolution_deg));
   const auto beams = static_cast<std::size_t>(double(p.fov_deg) / double(p.resolution_deg)) + 1;
   std::vector<double> ranges(beams);
@@ -142,7 +142,7 @@ BENCHMARK(BM_DepthToCloudThenPff_Camera60);
 // robot: the depth path rebuilds its per-pixel tables each time, the cloud
 // path transforms every point anyway.
 Eigen::Vector3f camera_gravity(const bench::Frame& f, benchmark::IterationCount i) {
-  const Eigen::Vector3f up = f.params.T_base_sensor.linear().transpose() * Eigen::Vector3f(0.0f, 0.0f, 9.81f);
+  const Eigen::Vector3f up = f.params.T_base_sensor.linear().cast<float>().transpose() * Eigen::Vector3f(0.0f, 0.0f, 9.81f);
   return up + Eigen::Vector3f(i % 2 == 0 ? 0.02f : -0.02f, 0.0f, 0.0f);
 }
 

@@ -44,15 +44,15 @@ inline Frame make_frame(const Row& row) {
   frame.params.resolution_deg = 0.4f;  // the paper's R for every row
   if (row.sensor == Sensor::kVlp16) {
     const Pose3d T_base_lidar = travkit::make_pose<double>(0.0, 0.0, 0.45);
-    frame.params.T_base_sensor = T_base_lidar.cast<float>();
+    frame.params.T_base_sensor = T_base_lidar;
     travkit::sim::Vlp16Simulator lidar(travkit::sensors::Vlp16Geometry::default_geometry(),
                                        travkit::sensors::Vlp16Params{}, travkit::sim::RangeNoise::lidar_default(), 11);
     lidar.simulate(info.scene, T_world_base * T_base_lidar, frame.lidar);
   } else {
     // An Astra 0.35 m up, pitched 15 deg down so the floor ahead is in view.
     const Pose3d T_base_camera = travkit::make_pose<double>(0.1, 0.0, 0.35, 0.0, 0.26, 0.0);
-    const Pose3d T_base_optical = T_base_camera * Pose3d(travkit::sensors::T_body_optical().cast<double>());
-    frame.params.T_base_sensor = T_base_optical.cast<float>();
+    const Pose3d T_base_optical = T_base_camera * travkit::sensors::T_body_optical();
+    frame.params.T_base_sensor = T_base_optical;
     travkit::sim::DepthCameraSimulator camera(camera_intrinsics(), travkit::sim::RangeNoise::depth_camera_default(), 12);
     const Pose3d T_world_optical = T_world_base * T_base_optical;
     camera.render_mm(info.scene, T_world_optical, frame.depth_mm);

@@ -17,8 +17,9 @@ set(DOXYGEN_FILE_PATTERNS *.hpp)
 set(DOXYGEN_RECURSIVE YES)
 # Show includes as users write them: <travkit/core/angles.hpp>.
 set(DOXYGEN_FULL_PATH_NAMES YES)
-set(DOXYGEN_STRIP_FROM_PATH ${CMAKE_CURRENT_SOURCE_DIR}/include)
-set(DOXYGEN_STRIP_FROM_INC_PATH ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The simulator component's headers have their own root, sim/include.
+set(DOXYGEN_STRIP_FROM_PATH ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
+set(DOXYGEN_STRIP_FROM_INC_PATH ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
 # The headers document with /// comments; their first sentence is the brief.
 set(DOXYGEN_JAVADOC_AUTOBRIEF YES)
 # Policy: every public entity is listed, documented or not, and an
@@ -44,8 +45,8 @@ set(DOXYGEN_QUIET YES)
 # The library is C++17; preprocess so that macros in signatures resolve.
 set(DOXYGEN_ENABLE_PREPROCESSING YES)
 set(DOXYGEN_SEARCH_INCLUDES YES)
-set(DOXYGEN_INCLUDE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set(DOXYGEN_INCLUDE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
 
-doxygen_add_docs(docs ${CMAKE_CURRENT_SOURCE_DIR}/include/travkit
+doxygen_add_docs(docs ${CMAKE_CURRENT_SOURCE_DIR}/include/travkit ${CMAKE_CURRENT_SOURCE_DIR}/sim/include/travkit
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
   COMMENT "travkit: API reference into ${DOXYGEN_OUTPUT_DIRECTORY}/html")

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "input_checks.hpp"
 #include "map_pictures.hpp"
 #include "png_writer.hpp"
 #include "travkit/localization/amcl.hpp"
@@ -27,7 +28,9 @@
 namespace {
 
 using travkit::Pose2;
-using travkit_examples::parse_float;
+using travkit_examples::finite_pose;
+using travkit_examples::line_list;
+using travkit_examples::UnusableInput;
 using travkit_examples::UsageError;
 
 constexpr const char* kHelp = R"(usage: amcl_log --log FILE --map map.yaml [--init-from-log | --global] --out poses.csv [options]
@@ -53,8 +56,13 @@ laser-pose fields.
   --png FILE            the map with the estimated path (red) and the logged one (green)
   -h, --help            this text
 
-Exit status: 0 on success, 1 when an output file cannot be written, 2 for
-bad arguments or an unreadable or malformed log or map.
+FLASER lines whose odometry is NaN or infinite get no update (their CSV row
+has nan estimates) and lines without a finite estimate or laser pose are
+left out of the RMS; stderr says how many and which. Exit status: 0 on
+success; 1 when nothing in the log was usable (no FLASER line, no finite
+odometry, no beam in any update, no line to score: stderr says which, and
+no CSV is left) or an output file cannot be written; 2 for bad arguments or
+an unreadable or malformed log or map.
 )";
 
 struct Options {
@@ -66,13 +74,12 @@ struct Options {
   double max_range_m = 30.0;
 };
 
-std::size_t parse_count(const std::string& flag, const std::string& v, double lo, double hi) {
-  const double n = double(parse_float(flag, v));
-  if (!(n >= lo && n <= hi && n == std::floor(n))) {
-    throw UsageError(flag + ": '" + v + "' must be a whole number in [" + std::to_string(std::int64_t(lo)) + ", " +
-                     std::to_string(std::int64_t(hi)) + "]");
-  }
-  return static_cast<std::size_t>(n);
+/// A CSV field: "nan" spelled out (some C libraries print "-nan").
+std::string csv_number(double v) {
+  if (std::isnan(v)) return "nan";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6f", v);
+  return text;
 }
 
 Options parse_args(int argc, char** argv) {
@@ -106,9 +113,9 @@ Options parse_args(int argc, char** argv) {
     } else if (flag == "--png") {
       o.png_path = v;
     } else if (flag == "--particles-max") {
-      o.particles_max = parse_count(flag, v, 1, 1 << 24);
+      o.particles_max = travkit_examples::parse_count(flag, v, 1, 1 << 24);
     } else if (flag == "--particles-min") {
-      o.particles_min = parse_count(flag, v, 1, 1 << 24);
+      o.particles_min = travkit_examples::parse_count(flag, v, 1, 1 << 24);
     } else if (flag == "--seed") {
       // Parsed as text: a float would round seeds above 2^24.
       if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 19) {
@@ -119,8 +126,7 @@ Options parse_args(int argc, char** argv) {
       const std::vector<float> p = travkit_examples::parse_list(flag, v, 3);
       o.laser_offset = {double(p[0]), double(p[1]), double(p[2])};
     } else {
-      o.max_range_m = double(parse_float(flag, v));
-      if (!(o.max_range_m > 0.0)) throw UsageError("--max-range: '" + v + "' must be > 0");
+      o.max_range_m = double(travkit_examples::parse_positive(flag, v));
     }
   };
   travkit_examples::parse_flags(argc, argv, on_switch, takes_value, on_value);
@@ -133,9 +139,41 @@ Options parse_args(int argc, char** argv) {
   return o;
 }
 
+/// The FLASER lines the filter can use: the first with finite odometry (and,
+/// starting from the log, a finite laser pose), and the line numbers of
+/// those whose odometry is not finite. \throw UnusableInput when there is none.
+struct UsableLines {
+  std::size_t first = 0;                 ///< index into log.lasers of the first line to use
+  std::vector<std::size_t> no_odometry;  ///< line numbers (in the file) of the lines skipped
+};
+
+UsableLines usable_lines(const Options& o, const travkit::localization::CarmenLog& log) {
+  if (log.lasers.empty()) throw UnusableInput(travkit_examples::no_flaser_line(o.log_path, log));
+  UsableLines usable;
+  usable.first = log.lasers.size();
+  for (std::size_t k = 0; k < log.lasers.size(); ++k) {
+    const auto& laser = log.lasers[k];
+    if (!finite_pose(laser.odometry)) {
+      usable.no_odometry.push_back(laser.line);
+    } else if (usable.first == log.lasers.size() && (o.global || finite_pose(laser.laser_pose))) {
+      usable.first = k;
+    }
+  }
+  const std::string source = "'" + o.log_path + "': ";
+  if (usable.no_odometry.size() == log.lasers.size()) {
+    throw UnusableInput(source + "all " + std::to_string(log.lasers.size()) +
+                        " FLASER lines have a NaN or infinite odometry pose: nothing to move the particles with");
+  }
+  if (usable.first == log.lasers.size()) {
+    throw UnusableInput(source + "no FLASER line with finite odometry has a finite laser pose to start from: use "
+                        "--global");
+  }
+  return usable;
+}
+
 int run(const Options& o) {
   const travkit::localization::CarmenLog log = travkit::localization::read_carmen_log_file(o.log_path);
-  if (log.lasers.empty()) travkit::detail::throw_error("CARMEN log '", o.log_path, "' has no FLASER line");
+  const UsableLines usable = usable_lines(o, log);
   const travkit::mapping::MapFile map = travkit::mapping::read_map(o.map_path);
 
   travkit::localization::AmclParams params;
@@ -149,7 +187,7 @@ int run(const Options& o) {
   } else {
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     cov.diagonal() << 0.25 * 0.25, 0.25 * 0.25, travkit::deg_to_rad(10.0) * travkit::deg_to_rad(10.0);
-    amcl.initialize(log.lasers.front().laser_pose * T_base_laser.inverse(), cov);
+    amcl.initialize(log.lasers[usable.first].laser_pose * T_base_laser.inverse(), cov);
   }
 
   std::ofstream csv(o.out_path);
@@ -157,22 +195,41 @@ int run(const Options& o) {
   csv << std::fixed << std::setprecision(6);
   csv << "t,x,y,yaw,ref_x,ref_y,ref_yaw\n";
   std::vector<Pose2> estimated, logged;
-  Pose2 odometry_at_estimate = log.lasers.front().odometry;
-  std::size_t updates = 0;
+  Pose2 odometry_at_estimate = log.lasers[usable.first].odometry;
+  std::size_t updates = 0, blind_updates = 0;
+  std::vector<std::size_t> no_reference, no_estimate;  // FLASER line numbers left out of the RMS
   double seconds = 0.0, sum_sq = 0.0, sum_yaw_sq = 0.0, worst = 0.0;
-  for (const auto& laser : log.lasers) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (amcl.update(laser.odometry, laser.scan, T_base_laser)) {
-      ++updates;
-      odometry_at_estimate = laser.odometry;
-    }
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    // The last estimate moved on by the odometry since it was made.
-    const Pose2 base = amcl.estimate().pose * (odometry_at_estimate.inverse() * laser.odometry);
-    const Pose2 est = base * T_base_laser;
+  for (std::size_t k = 0; k < log.lasers.size(); ++k) {
+    const auto& laser = log.lasers[k];
     const Pose2& ref = laser.laser_pose;
-    csv << laser.timestamp << ',' << est.x << ',' << est.y << ',' << est.yaw << ',' << ref.x << ',' << ref.y << ','
-        << ref.yaw << '\n';
+    // Amcl::update takes odometry as given: one NaN pose would turn every
+    // particle into NaN, so such lines get no update and no estimate; nor
+    // do the lines before the start.
+    const bool usable_line = k >= usable.first && finite_pose(laser.odometry);
+    Pose2 est{std::nan(""), std::nan(""), std::nan("")};
+    if (usable_line) {
+      const auto t0 = std::chrono::steady_clock::now();
+      if (amcl.update(laser.odometry, laser.scan, T_base_laser)) {
+        ++updates;
+        blind_updates += amcl.last_update().beams_used == 0 ? 1 : 0;
+        odometry_at_estimate = laser.odometry;
+      }
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      // The last estimate moved on by the odometry since it was made.
+      const Pose2 base = amcl.estimate().pose * (odometry_at_estimate.inverse() * laser.odometry);
+      est = base * T_base_laser;
+    }
+    csv << laser.timestamp << ',' << csv_number(est.x) << ',' << csv_number(est.y) << ',' << csv_number(est.yaw)
+        << ',' << csv_number(ref.x) << ',' << csv_number(ref.y) << ',' << csv_number(ref.yaw) << '\n';
+    if (!usable_line) continue;  // counted in usable.no_odometry, or before the start
+    if (!finite_pose(est)) {
+      no_estimate.push_back(laser.line);
+      continue;
+    }
+    if (!finite_pose(ref)) {
+      no_reference.push_back(laser.line);
+      continue;
+    }
     const double d = std::hypot(est.x - ref.x, est.y - ref.y);
     const double a = travkit::angle_difference(est.yaw, ref.yaw);
     sum_sq += d * d;
@@ -183,11 +240,49 @@ int run(const Options& o) {
   }
   csv.close();
   if (!csv) throw std::runtime_error("writing '" + o.out_path + "' failed");
-  const double n = double(log.lasers.size());
+
+  // Nothing usable: no CSV of estimates that used no measurement.
+  const auto refuse = [&](const std::string& why) {
+    std::remove(o.out_path.c_str());
+    throw UnusableInput("'" + o.log_path + "': " + why);
+  };
+  if (updates > 0 && blind_updates == updates) {
+    refuse("none of the " + std::to_string(updates) +
+           " updates had a usable beam (every range a no-return, at or beyond --max-range " +
+           travkit_examples::number_text(o.max_range_m) + " m, or invalid): is --max-range too short?");
+  }
+  if (estimated.empty()) {
+    refuse("no line has both a finite estimate and a finite laser pose to score (" +
+           std::to_string(no_estimate.size()) + " without an estimate, " + std::to_string(no_reference.size()) +
+           " without a laser pose)");
+  }
+  const std::size_t lines = log.lasers.size();
+  if (!usable.no_odometry.empty()) {
+    std::fprintf(stderr,
+                 "amcl_log: skipped %zu of %zu FLASER lines whose odometry is NaN or infinite (%s): no update, nan "
+                 "in the CSV, not in the RMS\n",
+                 usable.no_odometry.size(), lines, line_list(usable.no_odometry).c_str());
+  }
+  if (usable.first > 0) {
+    std::fprintf(stderr, "amcl_log: started at line %zu, the first with a finite %s: no estimate before it\n",
+                 log.lasers[usable.first].line, o.global ? "odometry" : "laser pose and odometry");
+  }
+  if (!no_reference.empty()) {
+    std::fprintf(stderr, "amcl_log: %zu lines have a NaN or infinite laser pose (%s): not in the RMS\n",
+                 no_reference.size(), line_list(no_reference).c_str());
+  }
+  if (!no_estimate.empty()) {
+    std::fprintf(stderr, "amcl_log: %zu lines got no finite estimate (%s): not in the RMS\n", no_estimate.size(),
+                 line_list(no_estimate).c_str());
+  }
+  if (blind_updates > 0) {
+    std::fprintf(stderr, "amcl_log: %zu of %zu updates had no usable beam (motion only)\n", blind_updates, updates);
+  }
+  const double n = double(estimated.size());
   std::printf(
       "amcl_log: %zu FLASER lines, %zu updates (%.2f ms each on average), %zu particles at the end\n"
-      "amcl_log: estimate vs the log's laser poses: RMS %.3f m, %.2f deg; max %.3f m; final %.3f m\n",
-      log.lasers.size(), updates, updates > 0 ? 1e3 * seconds / double(updates) : 0.0, amcl.particles().size(),
+      "amcl_log: estimate vs the log's laser poses over %zu lines: RMS %.3f m, %.2f deg; max %.3f m; final %.3f m\n",
+      lines, updates, updates > 0 ? 1e3 * seconds / double(updates) : 0.0, amcl.particles().size(), estimated.size(),
       std::sqrt(sum_sq / n), travkit::rad_to_deg(std::sqrt(sum_yaw_sq / n)), worst,
       std::hypot(estimated.back().x - logged.back().x, estimated.back().y - logged.back().y));
   if (!o.png_path.empty()) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "input_checks.hpp"
 #include "png_writer.hpp"
 #include "travkit/floors/floors.hpp"
 #include "travkit/sim/floors_paper_traces.hpp"
@@ -26,7 +27,10 @@
 
 namespace {
 
+using travkit::floors::SampleStatus;
 using travkit::sim::TimedValue;
+using travkit_examples::number_text;
+using travkit_examples::UnusableInput;
 using travkit_examples::UsageError;
 
 constexpr const char* kHelp = R"(usage: floor_log --pressure FILE [options]
@@ -43,7 +47,7 @@ input
   --simulate NAME        a simulated trace instead: paper31 (3 floors, 18 staircase traversals,
                          31 min), elevator10 (10 floors by elevator, 35 min), flat (1 h, one floor)
   --seed N               simulation seed (default 1)
-  --noise-pa X           simulated barometer noise, RMS [Pa] (default 3)
+  --noise-pa X           simulated barometer noise, RMS, in [0, 1000] [Pa] (default 3)
   --drift-pa-per-hour X  simulated weather drift [Pa/h] (default 0)
 outputs
   --write-csv FILE       write the pressure trace used as time_s,pressure_pa
@@ -54,8 +58,11 @@ outputs
 stdout: the header line t_start,t_end,event,from_floor,to_floor,height_m, one line per
 event (event stairs or elevator; floor ids are unique per floor, in order of discovery,
 -1 when unknown; height in metres, up positive), then summary lines starting with '#'.
-Exit status: 0 on success, 1 when an output file cannot be written, 2 for bad
-arguments or an unreadable or malformed input file.
+Exit status: 0 on success; 1 when no floor could be found because no sample
+was usable (stderr names the likely cause: hPa without --hpa, timestamps in
+milliseconds, an empty file, ...), when no acceleration sample was usable,
+or when an output file cannot be written; 2 for bad arguments or an
+unreadable or malformed input file.
 )";
 
 struct Options {
@@ -92,10 +99,7 @@ Options parse_args(int argc, char** argv) {
           o.simulate = v;
         }
         if (flag == "--seed") o.seed = travkit_examples::parse_seed(flag, v);
-        if (flag == "--noise-pa") {
-          o.noise_pa = double(travkit_examples::parse_float(flag, v));
-          if (o.noise_pa < 0.0) throw UsageError("--noise-pa: '" + v + "' must be >= 0");
-        }
+        if (flag == "--noise-pa") o.noise_pa = double(travkit_examples::parse_in_range(flag, v, 0.0f, 1000.0f));
         if (flag == "--drift-pa-per-hour") o.drift_pa_per_hour = double(travkit_examples::parse_float(flag, v));
       });
   if (o.help) return o;
@@ -121,7 +125,8 @@ bool parse_number(const std::string& text, double& value) {
   return end == t.c_str() + t.size();
 }
 
-/// Reads time,value rows. \throw UsageError when the file cannot be read or a row is malformed.
+/// Reads time,value rows. \throw UsageError when the file cannot be read or a
+/// row is malformed, UnusableInput when it holds no row.
 std::vector<TimedValue> read_csv(const std::string& path, double scale) {
   std::ifstream in(path);
   if (!in) throw UsageError("cannot open '" + path + "'");
@@ -149,7 +154,9 @@ std::vector<TimedValue> read_csv(const std::string& path, double scale) {
     rows.push_back(row);
   }
   if (in.bad()) throw UsageError("cannot read '" + path + "'");
-  if (rows.empty()) throw UsageError("'" + path + "' holds no samples");
+  if (rows.empty()) {
+    throw UnusableInput("'" + path + "' holds no samples (the file is empty, or a header and comments only)");
+  }
   return rows;
 }
 
@@ -175,6 +182,106 @@ struct Trace {
   std::vector<travkit::floors::FloorState> state;
   std::vector<int> floor;
 };
+
+// ---------------------------------------------------------------- nothing usable
+
+/// What the elevator detector did with the samples, from the status of each
+/// (its ElevatorStats counts the rejected ones together).
+struct StatusCounts {
+  std::size_t accepted = 0, after_gap = 0, not_finite = 0, out_of_range = 0;
+  void add(SampleStatus s) {
+    accepted += travkit::floors::is_accepted(s) ? 1 : 0;
+    after_gap += s == SampleStatus::kAcceptedAfterGap ? 1 : 0;
+    not_finite += s == SampleStatus::kRejectedNotFinite ? 1 : 0;
+    out_of_range += s == SampleStatus::kRejectedOutOfRange ? 1 : 0;
+  }
+};
+
+std::vector<double> values_of(const std::vector<TimedValue>& rows) {
+  std::vector<double> v;
+  for (const TimedValue& r : rows) v.push_back(r.value);
+  return v;
+}
+std::vector<double> times_of(const std::vector<TimedValue>& rows) {
+  std::vector<double> t;
+  for (const TimedValue& r : rows) t.push_back(r.t_s);
+  return t;
+}
+
+/// What a median pressure `median_pa` outside [lo, hi] Pa suggests of the
+/// file's unit, given the scale it was read with.
+std::string pressure_unit_hint(double median_pa, double lo, double hi, bool hpa) {
+  const auto plausible = [&](double pa) { return pa >= lo && pa <= hi; };
+  if (!hpa && plausible(median_pa * 100.0)) return ": is the file in hPa? use --hpa";
+  if (hpa && plausible(median_pa / 100.0)) return ": the file is in Pa already, drop --hpa";
+  if (plausible(median_pa * (hpa ? 10.0 : 1000.0))) return ": is the file in kPa? floor_log reads Pa (hPa with --hpa)";
+  return ": not a barometer's pressure in Pa" + std::string(hpa ? " or hPa" : "") + "?";
+}
+
+/// Why the barometric estimator found no floor in `pressure`, "" when it
+/// found one. The counts are the estimator's; the likely cause comes from
+/// the values and times themselves.
+std::string why_no_floor(const Options& o, const std::vector<TimedValue>& pressure,
+                             const travkit::floors::BarometricFloorEstimator& estimator, double usable_span_s) {
+  if (!estimator.mixture().floors().empty()) return "";
+  const travkit::floors::FloorEstimatorStats& st = estimator.stats();
+  const travkit::floors::FloorEstimatorParams& p = estimator.params();
+  const std::string source = o.simulate.empty() ? "'" + o.pressure_path + "': " : "the simulated trace: ";
+  const std::string n = std::to_string(pressure.size());
+  const bool from_file = o.simulate.empty();
+  if (st.accepted == 0 && st.rejected_out_of_range >= st.rejected_not_finite) {
+    const double median_pa = travkit_examples::median(values_of(pressure));
+    const std::size_t out = st.rejected_out_of_range;
+    return source + (out == pressure.size() ? "all " + n : std::to_string(out) + " of " + n) +
+           " pressures out of range [" + number_text(p.min_pressure_pa) + ", " + number_text(p.max_pressure_pa) +
+           "] Pa (median " + number_text(median_pa) + " Pa)" +
+           (from_file ? pressure_unit_hint(median_pa, p.min_pressure_pa, p.max_pressure_pa, o.hpa) : "") +
+           (st.rejected_not_finite > 0 ? "; " + std::to_string(st.rejected_not_finite) + " not finite" : "");
+  }
+  if (st.accepted == 0) return source + "all " + n + " samples have a NaN or infinite time or pressure";
+  if (st.accepted >= 2 && st.gaps + 1 >= st.accepted) {
+    return source + "every one of the " + std::to_string(st.accepted) + " usable samples restarted the estimator: " +
+           travkit_examples::explain_long_steps(travkit_examples::median_step(times_of(pressure)), p.max_gap_s,
+                                               "the estimator");
+  }
+  if (st.rejected_time > st.accepted) {
+    return source + std::to_string(st.rejected_time) + " of " + n +
+           " timestamps do not increase (repeated or backwards): is the first column the time in seconds, "
+           "sorted?";
+  }
+  if (st.stuck > st.accepted) {
+    return source + "the pressure did not change over " + std::to_string(st.stuck) + " of " + n +
+           " samples (more than " + number_text(p.stuck_after_s) + " s): a stuck barometer?";
+  }
+  if (usable_span_s < p.window_s) {
+    return source + "the " + std::to_string(st.accepted) + " usable samples span " + number_text(usable_span_s) +
+           " s, less than the estimator's " + number_text(p.window_s) + " s window: no floor can be found";
+  }
+  return source + "no floor found in " + std::to_string(st.accepted) + " usable samples over " +
+         number_text(usable_span_s) + " s: the pressure never held still for " + number_text(p.window_s) + " s";
+}
+
+/// Why no acceleration sample of `acc` could be used, "" when some could.
+std::string why_no_acceleration(const Options& o, const std::vector<TimedValue>& acc, const StatusCounts& c,
+                                const travkit::floors::ElevatorDetector& detector) {
+  const travkit::floors::ElevatorParams& p = detector.params();
+  const std::string source = o.simulate.empty() ? "'" + o.acc_path + "': " : "the simulated trace: ";
+  const std::string n = std::to_string(acc.size());
+  if (c.accepted == 0 && c.out_of_range >= c.not_finite) {
+    return source + (c.out_of_range == acc.size() ? "all " + n : std::to_string(c.out_of_range) + " of " + n) +
+           " accelerations beyond +-" + number_text(p.max_abs_acceleration_mps2) + " m/s^2 (median " +
+           number_text(travkit_examples::median(values_of(acc))) +
+           "): is the file in mg or cm/s^2? floor_log reads m/s^2";
+  }
+  if (c.accepted == 0) return source + "all " + n + " samples have a NaN or infinite time or acceleration";
+  if (c.accepted >= 2 && c.after_gap + 1 >= c.accepted) {
+    return source + "every one of the " + std::to_string(c.accepted) +
+           " usable samples restarted the elevator detector: " +
+           travkit_examples::explain_long_steps(travkit_examples::median_step(times_of(acc)), p.max_gap_s,
+                                               "the detector");
+  }
+  return "";
+}
 
 // ---------------------------------------------------------------- picture
 
@@ -272,8 +379,13 @@ int run(const Options& o) {
   std::vector<Event> events;
   Trace tr;
   tr.raw = pressure;
+  double first_used_s = 0.0, last_used_s = 0.0;
   for (const TimedValue& s : pressure) {
     const auto e = estimator.update(s.t_s, s.value);
+    if (travkit::floors::is_accepted(e.status)) {
+      if (estimator.stats().accepted == 1) first_used_s = s.t_s;
+      last_used_s = s.t_s;
+    }
     tr.filtered.push_back(e.filtered_pa);
     tr.state.push_back(e.state);
     tr.floor.push_back(e.floor.value_or(-1));
@@ -284,11 +396,13 @@ int run(const Options& o) {
   // The detector sees the pressure too, interleaved by time, so rides the
   // barometer contradicts are dropped (ElevatorDetector's cross-check).
   travkit::floors::ElevatorDetector detector;
+  StatusCounts acc_statuses;
   std::size_t rides = 0, unmatched_rides = 0, next_pressure = 0;
   for (const TimedValue& s : acc) {
     for (; next_pressure < pressure.size() && !(pressure[next_pressure].t_s > s.t_s); ++next_pressure)
       (void)detector.update_pressure(pressure[next_pressure].t_s, pressure[next_pressure].value);
     const auto e = detector.update(s.t_s, s.value);
+    acc_statuses.add(e.status);
     if (!e.ride) continue;
     ++rides;
     // A barometric transition overlapping the ride is that ride: it keeps its
@@ -308,6 +422,15 @@ int run(const Options& o) {
     }
   }
   std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t_start < b.t_start; });
+  // Nothing usable: say why instead of printing a table of nothing.
+  if (const std::string why = why_no_floor(o, pressure, estimator, last_used_s - first_used_s); !why.empty()) {
+    throw UnusableInput(why);
+  }
+  if (!acc.empty()) {
+    if (const std::string why = why_no_acceleration(o, acc, acc_statuses, detector); !why.empty()) {
+      throw UnusableInput(why);
+    }
+  }
 
   std::printf("t_start,t_end,event,from_floor,to_floor,height_m\n");
   std::size_t stairs = 0;

@@ -11,15 +11,17 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cli.hpp"
+#include "input_checks.hpp"
 #include "travkit/localization/carmen_log.hpp"
 #include "travkit/mapping/map_file.hpp"
 #include "travkit/mapping/scan_insertion.hpp"
 
 namespace {
 
-using travkit_examples::parse_float;
+using travkit_examples::UnusableInput;
 using travkit_examples::UsageError;
 
 constexpr const char* kHelp = R"(usage: map_from_log --log FILE --resolution M --out map.yaml [options]
@@ -31,13 +33,16 @@ map.yaml and map.pgm beside it. The map is in the log's frame.
   --log FILE        the CARMEN log (required)
   --resolution M    cell side [m] (required), in [0.01, 1]
   --out FILE        the map YAML to write (required); the PGM gets its name
-  --max-range M     readings at or beyond this are "no return" [m] (default 30);
+  --max-range M     readings at or beyond this are "no return" [m], > 0 (default 30);
                     81.91 (SICK's code) always is
-  --margin M        free border around what was seen [m] (default 1)
+  --margin M        free border around what was seen [m], in [0, 100] (default 1)
   -h, --help        this text
 
-Exit status: 0 on success, 1 when the map cannot be written, 2 for bad
-arguments or an unreadable or malformed log.
+FLASER lines whose laser pose is NaN or infinite are skipped (stderr says
+how many). Exit status: 0 on success; 1 when nothing in the log was usable
+(no FLASER line, no finite laser pose, no beam that hit anything: stderr
+says which) or the map cannot be written; 2 for bad arguments or an
+unreadable or malformed log.
 )";
 
 struct Options {
@@ -68,14 +73,11 @@ Options parse_args(int argc, char** argv) {
         } else if (flag == "--out") {
           o.out_path = v;
         } else if (flag == "--resolution") {
-          o.resolution_m = double(parse_float(flag, v));
-          if (!(o.resolution_m >= 0.01 && o.resolution_m <= 1.0)) throw UsageError("--resolution: '" + v + "' must be in [0.01, 1]");
+          o.resolution_m = double(travkit_examples::parse_in_range(flag, v, 0.01f, 1.0f));
         } else if (flag == "--max-range") {
-          o.max_range_m = double(parse_float(flag, v));
-          if (!(o.max_range_m > 0.0)) throw UsageError("--max-range: '" + v + "' must be > 0");
+          o.max_range_m = double(travkit_examples::parse_positive(flag, v));
         } else {
-          o.margin_m = double(parse_float(flag, v));
-          if (!(o.margin_m >= 0.0 && o.margin_m <= 100.0)) throw UsageError("--margin: '" + v + "' must be in [0, 100]");
+          o.margin_m = double(travkit_examples::parse_in_range(flag, v, 0.0f, 100.0f));
         }
       });
   if (o.help) return o;
@@ -87,7 +89,16 @@ Options parse_args(int argc, char** argv) {
 
 int run(const Options& o) {
   const travkit::localization::CarmenLog log = travkit::localization::read_carmen_log_file(o.log_path);
-  if (log.lasers.empty()) travkit::detail::throw_error("CARMEN log '", o.log_path, "' has no FLASER line");
+  if (log.lasers.empty()) throw UnusableInput(travkit_examples::no_flaser_line(o.log_path, log));
+  // A scan without a finite pose has no place in the map (insert_scan refuses it).
+  std::vector<std::size_t> no_pose;
+  for (const auto& laser : log.lasers) {
+    if (!travkit_examples::finite_pose(laser.laser_pose)) no_pose.push_back(laser.line);
+  }
+  if (no_pose.size() == log.lasers.size()) {
+    throw UnusableInput("'" + o.log_path + "': all " + std::to_string(log.lasers.size()) +
+                        " FLASER lines have a NaN or infinite laser pose (x y theta): no scan can be placed");
+  }
   // Bounds of the laser poses and of every end point within range.
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   const auto extend = [&](double x, double y) {
@@ -98,6 +109,7 @@ int run(const Options& o) {
   };
   for (const auto& laser : log.lasers) {
     const travkit::Pose2& p = laser.laser_pose;
+    if (!travkit_examples::finite_pose(p)) continue;
     extend(p.x, p.y);
     for (std::size_t k = 0; k < laser.scan.ranges.size(); ++k) {
       const double r = double(laser.scan.ranges[k]);
@@ -115,17 +127,33 @@ int run(const Options& o) {
   travkit::mapping::OccupancyGrid grid(static_cast<int>(cells_x), static_cast<int>(cells_y), o.resolution_m,
                                        travkit::Pose2{x0 - o.margin_m, y0 - o.margin_m, 0.0});
   travkit::LaserScan scan;
+  std::size_t hits = 0, cleared = 0, ignored = 0;
   for (const auto& laser : log.lasers) {
+    if (!travkit_examples::finite_pose(laser.laser_pose)) continue;
     scan = laser.scan;
     scan.range_max = static_cast<float>(std::min(double(scan.range_max), o.max_range_m));
-    travkit::mapping::insert_scan(grid, scan, laser.laser_pose);
+    const travkit::mapping::InsertionStats inserted = travkit::mapping::insert_scan(grid, scan, laser.laser_pose);
+    hits += inserted.beams_hit;
+    cleared += inserted.beams_cleared;
+    ignored += inserted.beams_ignored;
+  }
+  const std::size_t scans = log.lasers.size() - no_pose.size();
+  if (hits == 0) {
+    throw UnusableInput("'" + o.log_path + "': no beam of the " + std::to_string(scans) +
+                        " scans hit anything below --max-range " + travkit_examples::number_text(o.max_range_m) +
+                        " m (" + std::to_string(cleared) + " no-return, " + std::to_string(ignored) +
+                        " too close or invalid): is --max-range too short, or the ranges not in metres?");
+  }
+  if (!no_pose.empty()) {
+    std::fprintf(stderr, "map_from_log: skipped %zu of %zu FLASER lines whose laser pose is NaN or infinite (%s)\n",
+                 no_pose.size(), log.lasers.size(), travkit_examples::line_list(no_pose).c_str());
   }
   try {
     travkit::mapping::write_map(grid, o.out_path);
   } catch (const travkit::Error& e) {
     throw std::runtime_error(e.what());  // an output problem: exit 1, not 2
   }
-  std::printf("map_from_log: %zu scans, %d x %d cells at %.3f m, origin (%.2f, %.2f) -> %s\n", log.lasers.size(),
+  std::printf("map_from_log: %zu scans, %d x %d cells at %.3f m, origin (%.2f, %.2f) -> %s\n", scans,
               grid.width(), grid.height(), o.resolution_m, grid.origin().x, grid.origin().y, o.out_path.c_str());
   return 0;
 }

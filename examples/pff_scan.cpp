@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "input_checks.hpp"
 #include "png_writer.hpp"
 #include "travkit/io/pcd.hpp"
 #include "travkit/pff/pff.hpp"
@@ -49,17 +50,19 @@ input
                              binary_compressed) or a KITTI .bin (float32 x y z intensity)
   --format pcd|kitti         file format (default: from the extension, .pcd or .bin)
 sensor mounting (the cloud's frame -> the base frame, z = 0 on the floor)
-  --sensor-height M          h_f, the sensor's height above the floor [m] (default 0.40)
+  --sensor-height M          h_f > 0, the sensor's height above the floor [m] (default 0.40)
   --pitch-deg D              the sensor is tilted nose-down by D degrees (default 0)
   --rotate-optical           the cloud is in a camera optical frame (z forward, x right,
                              y down), as depth cameras write it
   --gravity GX,GY,GZ         accelerometer reading at rest in the cloud's frame (any
                              unit, pointing up): levels the cloud; replaces --pitch-deg
 filter
-  --h-r M                    robot height h_r: higher points are dropped [m] (default 0.40)
-  --min-obstacle-height M    ground clearance: lower points are no obstacle [m] (default 0.05)
-  --fov-deg D                horizontal field of view theta, centred on +x [deg] (default 360)
-  --res-deg D                angle-bin width R [deg] (default 0.4)
+  --h-r M                    robot height h_r > 0: higher points are dropped [m] (default 0.40)
+  --min-obstacle-height M    ground clearance, from the floor tolerance (0.03) to h_r: lower
+                             points are no obstacle [m] (default 0.05)
+  --fov-deg D                horizontal field of view theta in (0, 360], centred on +x [deg]
+                             (default 360)
+  --res-deg D                angle-bin width R in (0, theta] [deg] (default 0.4)
   --no-stairs                no hole detection, no virtual walls (detect_holes = false)
   --no-return inf|nan|max+1  range of a beam that saw nothing (default inf)
 outputs
@@ -72,8 +75,11 @@ outputs
   --summary                  print one line instead of the full report
   -h, --help                 this text
 
-Exit status: 0 on success, 1 when an output file cannot be written, 2 for bad
-arguments, invalid parameters or an unreadable or malformed input file.
+Exit status: 0 on success; 1 when the cloud holds no point or the filter
+dropped every point (stderr names the likely cause: millimetres, a camera
+frame without --rotate-optical, ...), or an output file cannot be written;
+2 for bad arguments, invalid parameters or an unreadable or malformed input
+file (a .bin whose size or contents do not fit float32 x y z intensity).
 )";
 
 // ---------------------------------------------------------------- arguments
@@ -81,6 +87,9 @@ arguments, invalid parameters or an unreadable or malformed input file.
 using travkit_examples::ends_with;
 using travkit_examples::parse_float;
 using travkit_examples::parse_list;
+using travkit_examples::parse_non_negative;
+using travkit_examples::parse_positive;
+using travkit_examples::UnusableInput;
 using travkit_examples::UsageError;
 
 enum class Format { kAuto, kPcd, kKitti };
@@ -106,14 +115,6 @@ struct Options {
   bool summary = false;
   bool help = false;
 };
-
-int parse_runs(const std::string& text) {
-  const float runs = parse_float("--runs", text);
-  if (!(runs >= 1.0f && runs <= 10000.0f) || runs != std::floor(runs)) {
-    throw UsageError("--runs: '" + text + "' must be a whole number in [1, 10000]");
-  }
-  return static_cast<int>(runs);
-}
 
 travkit::pff::NoReturn parse_no_return(const std::string& text) {
   if (text == "inf") return travkit::pff::NoReturn::kInfinity;
@@ -154,15 +155,15 @@ void apply_value(Options& o, const std::string& flag, const std::string& v) {
     if (v != "pcd" && v != "kitti") throw UsageError("--format: '" + v + "' must be pcd or kitti");
     o.format = v == "pcd" ? Format::kPcd : Format::kKitti;
   } else if (flag == "--h-r") {
-    o.robot_height_m = parse_float(flag, v);
+    o.robot_height_m = parse_positive(flag, v);
   } else if (flag == "--sensor-height") {
-    o.sensor_height_m = parse_float(flag, v);
+    o.sensor_height_m = parse_positive(flag, v);
   } else if (flag == "--min-obstacle-height") {
-    o.min_obstacle_height_m = parse_float(flag, v);
+    o.min_obstacle_height_m = parse_non_negative(flag, v);
   } else if (flag == "--fov-deg") {
-    o.fov_deg = parse_float(flag, v);
+    o.fov_deg = travkit_examples::parse_in_range(flag, v, 0.0f, 360.0f, /*open_below=*/true);
   } else if (flag == "--res-deg") {
-    o.resolution_deg = parse_float(flag, v);
+    o.resolution_deg = parse_positive(flag, v);
   } else if (flag == "--pitch-deg") {
     o.pitch_deg = parse_float(flag, v);
   } else if (flag == "--gravity") {
@@ -180,10 +181,9 @@ void apply_value(Options& o, const std::string& flag, const std::string& v) {
     if (!(a[1] > a[0] && a[3] > a[2])) throw UsageError("--area: need XMIN < XMAX and YMIN < YMAX, got '" + v + "'");
     o.area = std::array<float, 4>{a[0], a[1], a[2], a[3]};
   } else if (flag == "--pixel-m") {
-    o.pixel_m = parse_float(flag, v);
-    if (!(*o.pixel_m >= 0.0005f && *o.pixel_m <= 1.0f)) throw UsageError("--pixel-m: '" + v + "' must be in [0.0005, 1]");
+    o.pixel_m = travkit_examples::parse_in_range(flag, v, 0.0005f, 1.0f);
   } else if (flag == "--runs") {
-    o.runs = parse_runs(v);
+    o.runs = static_cast<int>(travkit_examples::parse_count(flag, v, 1, 10000));
   } else {
     throw UsageError("unknown option '" + flag + "' (see --help)");
   }
@@ -195,7 +195,20 @@ Options parse_args(int argc, char** argv) {
   travkit_examples::parse_flags(
       argc, argv, [&](const std::string& flag) { return apply_switch(o, flag); }, takes_value,
       [&](const std::string& flag, const std::string& value) { apply_value(o, flag, value); });
-  if (!o.help && o.input.empty()) throw UsageError("--input FILE is required (see --help)");
+  if (o.help) return o;
+  if (o.input.empty()) throw UsageError("--input FILE is required (see --help)");
+  // The flags that bound each other, named here rather than by PffParams' fields.
+  if (o.resolution_deg > o.fov_deg) {
+    throw UsageError("--res-deg: " + travkit_examples::number_text(double(o.resolution_deg)) +
+                     " must not exceed --fov-deg (" + travkit_examples::number_text(double(o.fov_deg)) + ")");
+  }
+  const auto floor_tolerance_m = travkit::pff::PffParams{}.floor_tolerance_m;
+  if (!(o.min_obstacle_height_m >= floor_tolerance_m && o.min_obstacle_height_m <= o.robot_height_m)) {
+    throw UsageError("--min-obstacle-height: " + travkit_examples::number_text(double(o.min_obstacle_height_m)) +
+                     " must be in [" + travkit_examples::number_text(double(floor_tolerance_m)) +
+                     " (the floor tolerance), --h-r = " + travkit_examples::number_text(double(o.robot_height_m)) +
+                     "]");
+  }
   return o;
 }
 
@@ -246,25 +259,45 @@ std::vector<unsigned char> read_bytes(const std::string& path) {
 }
 
 /// KITTI stores little-endian float32 x y z intensity, 16 bytes a point.
-/// \throw travkit::Error when the file cannot be read or its size is not a multiple of 16.
+/// \throw travkit::Error when the file cannot be read, its size is not a
+/// multiple of 16, or its size also fits 12-byte x y z points and the
+/// fourth floats are no intensities (negative or not finite).
 std::vector<KittiPoint> read_kitti(const std::string& path) {
   const std::vector<unsigned char> bytes = read_bytes(path);
+  // Without intensity a cloud is 12 bytes a point (24 in float64).
+  const bool fits_xyz = bytes.size() % 12 == 0;
   if (bytes.size() % 16 != 0) {
     travkit::detail::throw_error("KITTI file '", path, "' has ", bytes.size(),
-                                 " bytes, not a multiple of 16 (float32 x y z intensity per point)");
+                                 " bytes, not a multiple of 16 (float32 x y z intensity per point)",
+                                 fits_xyz ? "; it is a multiple of 12: x y z without intensity? pff_scan reads "
+                                            "only 16-byte points"
+                                          : "");
   }
   std::vector<KittiPoint> points(bytes.size() / 16);
+  std::size_t bad_intensities = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const unsigned char* p = &bytes[16 * i];
     points[i] = {load_le_float(p), load_le_float(p + 4), load_le_float(p + 8), load_le_float(p + 12)};
+    bad_intensities += !(points[i].intensity >= 0.0f && std::isfinite(points[i].intensity)) ? 1 : 0;
+  }
+  if (fits_xyz && bad_intensities > 0) {
+    travkit::detail::throw_error("KITTI file '", path, "' is ambiguous: its ", bytes.size(),
+                                 " bytes fit 16-byte x y z intensity and 12-byte x y z points alike, and ",
+                                 bad_intensities, " of the ", points.size(),
+                                 " intensities the former would hold are negative or not finite: x y z without "
+                                 "intensity? pff_scan reads only 16-byte points");
   }
   return points;
 }
 
-/// \throw travkit::Error for an unreadable or malformed file.
+/// \throw travkit::Error for an unreadable or malformed file, UnusableInput for an empty one.
 LoadedCloud load(const Options& o) {
   LoadedCloud cloud;
   cloud.format = resolve_format(o);
+  // An empty file has no header either: say it is empty, not that its header is wrong.
+  if (std::ifstream in(o.input, std::ios::binary | std::ios::ate); in && in.tellg() == 0) {
+    throw UnusableInput("'" + o.input + "' holds no points (an empty file)");
+  }
   if (cloud.format == Format::kPcd) {
     cloud.pcd = travkit::io::read_pcd_file(o.input);
     (void)cloud.pcd.view();  // checks now that x, y, z are there, before any timing
@@ -290,7 +323,8 @@ travkit::pff::PffParams make_params(const Options& o) {
   travkit::pff::PffParams p = travkit::pff::PffParams::with_sensor_height(o.sensor_height_m);
   // Pitch first tilts the sensor's body; an optical-frame cloud is turned
   // into that body frame before it.
-  p.T_base_sensor = travkit::make_pose(0.0f, 0.0f, o.sensor_height_m, 0.0f, travkit::deg_to_rad(o.pitch_deg), 0.0f);
+  p.T_base_sensor = travkit::make_pose<double>(0.0, 0.0, double(o.sensor_height_m), 0.0,
+                                               travkit::deg_to_rad(double(o.pitch_deg)), 0.0);
   if (o.rotate_optical) p.T_base_sensor = p.T_base_sensor * travkit::sensors::T_body_optical();
   p.robot_height_m = o.robot_height_m;
   p.min_obstacle_height_m = o.min_obstacle_height_m;
@@ -321,6 +355,63 @@ Timing time_process(Filter& filter, const Cloud& cloud, const Options& o) {
   std::sort(ms.begin(), ms.end());
   const std::size_t n = ms.size();
   return {n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]), ms.front()};
+}
+
+// ---------------------------------------------------------------- nothing kept
+
+/// The filter kept no point: floor, obstacle and hole points are all 0.
+bool nothing_kept(const travkit::pff::FrameStats& s) {
+  return s.floor_points + s.obstacle_points + s.hole_points == 0;
+}
+
+/// Why no point of a non-empty cloud reached the angle bins: the frame's
+/// drop counts, and the likely cause from the points themselves (their
+/// distance from the sensor and the band each lands in).
+template <class Cloud>
+std::string explain_nothing_kept(const Options& o, const Filter& filter, const Cloud& cloud) {
+  const travkit::pff::FrameStats& s = filter.stats();
+  const travkit::pff::PffParams& p = filter.params();
+  const auto count = [](std::uint64_t n) { return std::to_string(n); };
+  const std::string what = "all " + count(s.input_points) + " points dropped (" + count(s.dropped_invalid) +
+                           " not finite, " + count(s.dropped_range) + " out of range, " + count(s.dropped_height) +
+                           " by height, " + count(s.dropped_fov) + " outside the field of view): ";
+  if (s.dropped_invalid == s.input_points) return what + "the cloud holds no finite point";
+  std::vector<double> distances;
+  std::uint64_t above = 0, clearance = 0;
+  travkit::for_each_point(cloud, [&](std::size_t, float x, float y, float z) {
+    if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) return;
+    distances.push_back(std::sqrt(double(x) * double(x) + double(y) * double(y) + double(z) * double(z)));
+    const Band band = filter.classify(x, y, z).band;
+    above += band == Band::kAboveRobot ? 1 : 0;
+    clearance += band == Band::kClearance ? 1 : 0;
+  });
+  const double median_m = travkit_examples::median(std::move(distances));
+  const std::string distance = travkit_examples::number_text(median_m);
+  // Units first: a cloud in millimetres fails the range and height tests alike.
+  if (median_m > double(p.range_max_m)) {
+    return what + "the median point is " + distance + " m from the sensor, beyond range_max " +
+           travkit_examples::number_text(double(p.range_max_m)) +
+           " m: is the file in millimetres? pff_scan reads metres";
+  }
+  const std::uint64_t largest = std::max({s.dropped_range, s.dropped_height, s.dropped_fov});
+  if (largest == s.dropped_height && above >= clearance) {
+    return what + "most are above h_r = " + travkit_examples::number_text(double(p.robot_height_m)) + " m: " +
+           (o.rotate_optical ? "check --sensor-height, --pitch-deg and --gravity"
+                             : "a depth camera's cloud (z forward, y down) needs --rotate-optical; otherwise check "
+                               "--sensor-height and --pitch-deg");
+  }
+  if (largest == s.dropped_height) {
+    return what + "most lie between the floor and --min-obstacle-height (" +
+           travkit_examples::number_text(double(p.min_obstacle_height_m)) + " m): check --sensor-height";
+  }
+  if (largest == s.dropped_range) {
+    return what + "the median point is " + distance + " m from the sensor, outside [" +
+           travkit_examples::number_text(double(p.range_min_m)) + ", " +
+           travkit_examples::number_text(double(p.range_max_m)) + "] m" +
+           (median_m < double(p.range_min_m) ? ": no-return pixels written as zeros?" : "");
+  }
+  return what + "the points within range and height lie outside --fov-deg " +
+         travkit_examples::number_text(double(p.fov_deg)) + " (centred on +x)";
 }
 
 // ---------------------------------------------------------------- report
@@ -694,12 +785,15 @@ int run(const Options& o) {
   const LoadedCloud loaded = load(o);
   Filter filter(make_params(o));  // validates: travkit::Error names the bad field
   with_cloud(loaded, [&](const auto& cloud) {
+    if (travkit::cloud_size(cloud) == 0) throw UnusableInput("'" + o.input + "' holds no points (POINTS 0)");
     const Timing timing = time_process(filter, cloud, o);
     if (o.summary) {
       print_summary(o, filter, timing);
     } else {
       print_report(o, filter, timing);
     }
+    // After the report, whose counts back the message; no scan file of nothing.
+    if (nothing_kept(filter.stats())) throw UnusableInput(explain_nothing_kept(o, filter, cloud));
     if (!o.csv_path.empty()) write_csv(o.csv_path, filter);
     if (!o.png_path.empty()) travkit_examples::write_png(o.png_path, render(o, filter, cloud));
   });

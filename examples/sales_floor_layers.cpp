@@ -11,7 +11,7 @@
 #include "map_pictures.hpp"
 #include "output_dir.hpp"
 #include "png_writer.hpp"
-#include "travkit/experiments/sales_floor_layers.hpp"
+#include "experiments/sales_floor_layers.hpp"
 #include "travkit/sim/sales_floor_scene.hpp"
 
 namespace {

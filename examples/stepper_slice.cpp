@@ -29,9 +29,9 @@ each stage and the agreement with the scene's slice, and writes
 DIR/slice_map.png and DIR/slice_truth.png.
 
   --out DIR        default demo-output/stepper
-  --x M --y M      scanner position [m] (default 1.0 4.0, west side, facing east)
-  --z M            scanner height [m] (default 0.95)
-  --height M       slice centre [m] (default 0.90, the paper's robot height)
+  --x M --y M      scanner position inside the room [m] (default 1.0 4.0, west side, facing east)
+  --z M            scanner height above the floor, > 0 [m] (default 0.95)
+  --height M       slice centre above the floor, > 0 [m] (default 0.90, the paper's robot height)
   --no-quantise    skip the integer grid
 )";
 
@@ -61,12 +61,20 @@ int main(int argc, char** argv) {
           if (flag == "--out") out_dir = value;
           if (flag == "--x") x = double(travkit_examples::parse_float(flag, value));
           if (flag == "--y") y = double(travkit_examples::parse_float(flag, value));
-          if (flag == "--z") z = double(travkit_examples::parse_float(flag, value));
-          if (flag == "--height") slice.height_m = travkit_examples::parse_float(flag, value);
+          if (flag == "--z") z = double(travkit_examples::parse_positive(flag, value));
+          if (flag == "--height") slice.height_m = travkit_examples::parse_positive(flag, value);
         });
     if (help) return travkit_examples::print_help(kHelp);
-    travkit_examples::make_dirs(out_dir);
     const travkit::sim::SceneWithInfo room = travkit::sim::office_scene();
+    const travkit::sim::Rect& area = room.area;
+    if (!(x >= area.x_min && x <= area.x_max && y >= area.y_min && y <= area.y_max)) {
+      throw travkit_examples::UsageError(
+          "--x, --y: (" + travkit_examples::number_text(x) + ", " + travkit_examples::number_text(y) +
+          ") is outside the office, [" + travkit_examples::number_text(area.x_min) + ", " +
+          travkit_examples::number_text(area.x_max) + "] x [" + travkit_examples::number_text(area.y_min) + ", " +
+          travkit_examples::number_text(area.y_max) + "] m");
+    }
+    travkit_examples::make_dirs(out_dir);
     const travkit::sensors::StepperLidarParams scanner;
     const travkit::sensors::ScanPlan plan = travkit::sensors::plan_scan(scanner);
     std::printf("scan plan: %llu readings, %.0f s (%.1f min) on the robot, %.4f x %.4f deg\n",

@@ -14,7 +14,7 @@
 #include "map_pictures.hpp"
 #include "output_dir.hpp"
 #include "png_writer.hpp"
-#include "travkit/experiments/table4.hpp"
+#include "experiments/table4.hpp"
 #include "travkit/sim/paper000_scenes.hpp"
 
 namespace {
@@ -35,9 +35,9 @@ and the ground-truth traversable area for that robot.
   --scene NAME         office, stairs or all (default all)
   --seed N             noise seed (default 1)
   --no-noise           exact ranges
-  --robot-radius M     inflate obstacles by M metres before measuring (default 0, as the paper)
-  --resolution M       map cell side [m] (default 0.05)
-  --vlp16-height M     VLP-16 above the floor, PFF's h_f [m] (default 0.25, as the paper)
+  --robot-radius M     inflate obstacles by M >= 0 metres before measuring (default 0, as the paper)
+  --resolution M       map cell side, in [0.01, 1] [m] (default 0.05)
+  --vlp16-height M     VLP-16 above the floor, PFF's h_f, > 0 [m] (default 0.25, as the paper)
 
 Pictures: free white, occupied black, unknown grey; the region a robot of
 radius 0.2 m reaches green, the part of it the truth says is blocked red
@@ -86,9 +86,12 @@ int main(int argc, char** argv) {
           if (flag == "--csv") csv_path = value;
           if (flag == "--scene") scene_name = value;
           if (flag == "--seed") options.seed = travkit_examples::parse_seed(flag, value);
-          if (flag == "--robot-radius") options.robot_radius_m = double(travkit_examples::parse_float(flag, value));
-          if (flag == "--resolution") options.resolution_m = double(travkit_examples::parse_float(flag, value));
-          if (flag == "--vlp16-height") options.vlp16_height_m = travkit_examples::parse_float(flag, value);
+          using travkit_examples::parse_in_range;
+          using travkit_examples::parse_non_negative;
+          using travkit_examples::parse_positive;
+          if (flag == "--robot-radius") options.robot_radius_m = double(parse_non_negative(flag, value));
+          if (flag == "--resolution") options.resolution_m = double(parse_in_range(flag, value, 0.01f, 1.0f));
+          if (flag == "--vlp16-height") options.vlp16_height_m = parse_positive(flag, value);
         });
     if (help) return travkit_examples::print_help(kHelp);
     if (scene_name != "all" && scene_name != "office" && scene_name != "stairs") {

@@ -5,6 +5,7 @@
 // input, however short, is a valid one.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -51,11 +52,15 @@ class Input {
   std::size_t pos_ = 0;
 };
 
-/// Stops the run with a crash that libFuzzer records, for a violated invariant.
-[[noreturn]] inline void invariant_failed() { __builtin_trap(); }
+/// Stops the run with a crash that libFuzzer records, for a violated
+/// invariant, naming the line of the check that failed.
+[[noreturn]] inline void invariant_failed(const char* file = __builtin_FILE(), int line = __builtin_LINE()) {
+  std::fprintf(stderr, "travkit_fuzz: invariant failed at %s:%d\n", file, line);
+  __builtin_trap();
+}
 
-inline void check(bool condition) {
-  if (!condition) invariant_failed();
+inline void check(bool condition, const char* file = __builtin_FILE(), int line = __builtin_LINE()) {
+  if (!condition) invariant_failed(file, line);
 }
 
 }  // namespace travkit_fuzz

@@ -510,6 +510,251 @@ def frontier_seeds():
     frontier_seed("one_cell", 1, 1, [0])
 
 
+# ---------------------------------------------------------- mapping targets
+def ray_to_box(px, py, angle, hx, hy):
+    """Distance from (px, py) inside the box |x| <= hx, |y| <= hy to its wall along angle."""
+    c, s = math.cos(angle), math.sin(angle)
+    best = float("inf")
+    if c > 1e-12:
+        best = min(best, (hx - px) / c)
+    if c < -1e-12:
+        best = min(best, (-hx - px) / c)
+    if s > 1e-12:
+        best = min(best, (hy - py) / s)
+    if s < -1e-12:
+        best = min(best, (-hy - py) / s)
+    return best
+
+
+def grid_bytes(w, h, raw=None):
+    """The grid of fuzz/grid_input.hpp: w x h cells, default 0.1 m geometry or raw (res, ox, oy, oyaw)."""
+    if raw is None:
+        return bytes([w - 1, h - 1, 0])
+    return bytes([w - 1, h - 1, 1]) + f64(*raw)
+
+
+def room_ranges(pose, n, angle_min, increment, hx=1.5, hy=1.2, range_max=8.0):
+    x, y, yaw = pose
+    out = []
+    for k in range(n):
+        r = ray_to_box(x, y, yaw + angle_min + k * increment, hx, hy)
+        out.append(r if r < range_max else float("inf"))
+    return out
+
+
+def insert_scan_seed(name, grid, pose, ranges, flags=0, params=(), header=(-math.pi, math.radians(2.0), 0.05, 8.0),
+                     depth=None):
+    out = grid + bytes([flags]) + f32(*params) + f32(*header) + f64(*pose)
+    if depth is not None:
+        out += f64(depth)
+    write("fuzz_insert_scan", name, out + f32(*ranges))
+
+
+def insert_scan_seeds():
+    pose = (0.1, -0.2, 0.3)
+    ranges = room_ranges(pose, 180, -math.pi, math.radians(2.0))
+    insert_scan_seed("room_180_beams", grid_bytes(40, 32), pose, ranges)
+    # No returns: +inf, exactly range_max, beyond it; a header with range_max = inf.
+    mixed = list(ranges[:60]) + [float("inf"), 8.0, 9.5, float("nan"), float("-inf"), -1.0, 0.01, 0.0] * 4
+    insert_scan_seed("no_return_and_invalid", grid_bytes(40, 32), pose, mixed, flags=3, params=(2.0, 0.3))
+    insert_scan_seed("range_max_inf", grid_bytes(40, 32), pose, ranges[:90] + [1e12, 1e30, 3e38],
+                     header=(-math.pi, math.radians(2.0), 0.05, float("inf")))
+    insert_scan_seed("mark_hits_depth", grid_bytes(40, 32), pose, ranges, flags=4 | 8, depth=0.3)
+    # A rotated grid far from the sensor, a fine grid, and corner-exact beams.
+    insert_scan_seed("far_rotated_grid", grid_bytes(64, 64, (0.05, 1e6, -1e6, 0.7)), (1e6 + 1.0, -1e6 + 1.0, 0.2),
+                     ranges[:64], flags=4, depth=5.0)
+    insert_scan_seed("corner_beams", grid_bytes(8, 8, (1.0, 0.0, 0.0, 0.0)), (4.0, 4.0, 0.0),
+                     [math.sqrt(2.0) * 2] * 8, header=(math.pi / 4, math.pi / 2, 0.0, 10.0))
+    # Absurd values: a pose at 1e300, a denormal resolution, NaN everywhere.
+    insert_scan_seed("pose_1e300", grid_bytes(16, 16), (1e300, -1e300, 1e300), [1.0, 3e38, 5.0])
+    insert_scan_seed("denormal_resolution", grid_bytes(16, 16, (5e-324, 0.0, 0.0, 0.0)), (0.0, 0.0, 0.0),
+                     [1.0, 2.0, float("inf")])
+    insert_scan_seed("nan_header_and_pose", grid_bytes(16, 16), (float("nan"), 0.0, float("inf")), [1.0, 2.0],
+                     header=(float("nan"), float("inf"), -1.0, float("nan")), flags=4, depth=float("nan"))
+
+
+def vlp16_points(count, stride):
+    lines, body = split_pcd(read("vlp16_indoor_room.pcd"))
+    step = point_step(lines)
+    return b"".join(body[p * step:p * step + 12] for p in range(0, count * stride, stride))
+
+
+def pose6(x, y, z, roll, pitch, yaw):
+    return f64(x, y, z, roll, pitch, yaw)
+
+
+def cloud_insertion_seeds():
+    xyz = vlp16_points(512, 28)  # 512 points around the room, x y z floats
+    grid = grid_bytes(64, 64)
+    write("fuzz_cloud_insertion", "vlp16_512_level", grid + b"\0" + pose6(0.0, 0.0, 0.45, 0.0, 0.0, 0.0) + xyz)
+    write("fuzz_cloud_insertion", "vlp16_tilted_two_frames",
+          grid + bytes([8]) + pose6(0.2, -0.1, 0.45, 0.05, -0.08, 0.4) + pose6(0.5, 0.1, 0.45, -0.03, 0.02, 1.2) + xyz)
+    write("fuzz_cloud_insertion", "band_params_no_clearing",
+          grid + bytes([1 | 2]) + f32(-0.3, 1.5, 4.0) + pose6(0.0, 0.0, 0.45, 0.0, 0.0, 0.0) + xyz[:1200])
+    # A raw matrix that is not a rotation (scale 2 and a shear), and one at 1e300.
+    raw = f64(2.0, 0.5, 0.0, 0.1, 0.0, 2.0, 0.0, -0.2, 0.0, 0.0, 1.0, 0.45)
+    write("fuzz_cloud_insertion", "raw_non_rigid_matrix", grid + bytes([4]) + raw + xyz[:1200])
+    write("fuzz_cloud_insertion", "pose_1e300",
+          grid + bytes([8]) + pose6(1e300, -1e300, 0.45, 0.0, 0.0, 0.0) + pose6(1e30, 0.0, 0.45, 1e300, 0.0, 0.0) + xyz[:600])
+    write("fuzz_cloud_insertion", "nan_inf_points", grid_bytes(16, 16, (0.25, -2.0, -2.0, 0.3)) + b"\0"
+          + pose6(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+          + f32(float("nan"), 0, 0.2, float("inf"), 1, 0.2, 3e38, -3e38, 0.2, 1e-45, 1e-45, 0.2, 1.0, 1.0, 0.2,
+                1.99, 1.99, 0.2, -2.0, -2.0, 0.2))
+
+
+# -------------------------------------------------------------- localization
+def amcl_record(dx_mm=0, dy_mm=0, dyaw_mrad=0, force=False):
+    return bytes([16 if force else 0]) + struct.pack("<hhh", dx_mm, dy_mm, dyaw_mrad)
+
+
+def amcl_seeds():
+    drive = b"".join(amcl_record(300, 0, 100) for _ in range(12))
+    write("fuzz_amcl", "global_drive", b"\0" + drive)
+    gauss = f64(0.2, -0.1, 0.3, 0.01, 0.01, 0.05)
+    turns = b"".join(amcl_record(250, 40, -300) for _ in range(6)) + amcl_record(0, 0, 700) * 3
+    write("fuzz_amcl", "gaussian_omni_turns", bytes([3]) + gauss + turns)
+    # Raw odometry, headers, ranges and sensor poses, NaN and inf among them.
+    header = f64(5.0) + f32(-math.pi, math.radians(10.0), 0.05, 8.0)
+    ranges = room_ranges((0.0, 0.0, 0.0), 36, -math.pi, math.radians(10.0), 1.95, 1.45)
+    raw_scan = bytes([36]) + f32(*[r if k % 5 else float("nan") for k, r in enumerate(ranges)])
+    bad = (bytes([1]) + f64(float("nan"), 0.0, 0.0)
+           + bytes([1 | 2]) + f64(0.5, 0.0, 0.0) + f64(6.0) + f32(float("nan"), float("inf"), -1.0, float("nan"))
+           + bytes([4 | 8]) + struct.pack("<hhh", 300, 0, 0) + raw_scan + f64(0.1, 0.0, float("inf"))
+           + bytes([1 | 4 | 16]) + f64(1.0, 0.0, 0.0) + bytes([4]) + f32(float("inf"), -0.0, 1e-45, 3e38)
+           + bytes([2]) + struct.pack("<hhh", 300, 0, 0) + header)
+    write("fuzz_amcl", "bad_then_good", b"\0" + bad + drive[:28])
+    write("fuzz_amcl", "raw_ranges_sensor_offset",
+          b"\0" + (bytes([4 | 8]) + struct.pack("<hhh", 300, 0, 50) + raw_scan + f64(0.1, 0.0, 0.0)) * 4)
+    write("fuzz_amcl", "refused_initialize", bytes([2]) + f64(0.0, 0.0, 0.0, -1.0, 0.01, float("nan")) + drive[:35])
+
+
+def ekf_seeds():
+    dt = f64(0.1)
+    # Unicycle: drive, range-bearing fixes to (4, 2), pose fixes; a landmark from the input.
+    rb = lambda z, bearing: bytes([1]) + f64(z, bearing) + f64(0.01, 0.0004)
+    pose_fix = bytes([1 | 2 | 4]) + f64(0.1, 0.0, 0.05) + f64(0.01, 0, 0, 0, 0.01, 0, 0, 0, 0.003)
+    unicycle = b"".join(bytes([0]) + dt + f64(1.0, 0.1) + rb(4.4, 0.45) for _ in range(8)) + pose_fix + bytes([16, 17])
+    write("fuzz_ekf", "unicycle_range_bearing", bytes([0, 1]) + f64(0.05, 0.02, 4.0, 2.0) + unicycle)
+    write("fuzz_ekf", "unicycle_gated", bytes([0, 0]) + b"".join(
+        bytes([0]) + dt + f64(1.0, 0.0) + bytes([1 | 8 | 32]) + f64(4.4, 0.4) + f64(0.01, 0.0004) + f64(0.99)
+        for _ in range(6)))
+    # Constant velocity: position and velocity fixes, one with a full (asymmetric) R.
+    cv = b"".join(bytes([0]) + dt + bytes([1]) + f64(0.1 * k, 0.05 * k) + f64(0.01, 0.01) for k in range(8))
+    cv += bytes([3 | 4]) + f64(1.0, 0.5) + f64(0.1, 0.05, 0.0, 0.1) + bytes([1 | 8]) + f64(100.0, 0.0) + f64(1, 1) + f64(9.21)
+    write("fuzz_ekf", "constant_velocity_fixes", bytes([1, 2]) + f64(0, 0, 1, 0.5) + f64(1, 1, 1, 1) + cv)
+    # Attitude/vertical: IMU steps at rest and tilted, roll/pitch and height fixes.
+    imu = f64(0.01, -0.02, 0.1, 0.0, 0.0, 9.81)
+    av = b"".join(bytes([0]) + f64(0.01) + imu for _ in range(10))
+    av += bytes([1]) + f64(0.01, -0.02) + f64(1e-4, 1e-4) + bytes([3]) + f64(0.3) + f64(0.01)
+    av += bytes([0]) + f64(0.01) + f64(0.5, 0.5, 0.0, 1.0, -2.0, 9.0) + bytes([16, 17, 19])
+    write("fuzz_ekf", "attitude_vertical_imu", bytes([2, 0]) + av)
+    # UAV: commands, velocity observations (printed rotation), pose fixes.
+    uav = b"".join(bytes([0]) + f64(0.05) + f64(0.05, -0.1, 0.2, 0.3)
+                   + bytes([1]) + f64(0.4, -0.2, 0.2, 0.05, -0.1, 0.3) + f64(0.01, 0.01, 0.01, 1e-4, 1e-4, 1e-3)
+                   for _ in range(5))
+    uav += bytes([3]) + f64(1.0, 0.5, 1.2, 0.05, -0.1, 3.1) + f64(0.01, 0.01, 0.01, 1e-3, 1e-3, 1e-3)
+    write("fuzz_ekf", "uav_commands_and_fixes", bytes([3, 4]) + uav)
+    # Bad values: NaN, negative, 1e300 and denormal dt; inf and negative R; a probability outside (0, 1).
+    bad = (bytes([0]) + f64(float("nan"), 1.0, 0.0) + bytes([0]) + f64(-0.1, 1.0, 0.0) + bytes([0]) + f64(1e300, 1.0, 0.0)
+           + bytes([0]) + f64(5e-324, 1e300, -1e300) + bytes([0]) + f64(1e100, 1.0, 1.0)
+           + bytes([1]) + f64(4.4, 0.4) + f64(float("inf"), 1.0) + bytes([1]) + f64(4.4, 0.4) + f64(-1.0, -1.0)
+           + bytes([1 | 8 | 32]) + f64(4.4, 0.4) + f64(1.0, 1.0) + f64(1.5)
+           + bytes([3]) + f64(1e300, -1e300, 1e300) + f64(1e-300, 1e-300, 1e-300)
+           + bytes([16, 17]))
+    write("fuzz_ekf", "unicycle_bad_values", bytes([0, 0]) + bad)
+    write("fuzz_ekf", "uav_bad_params", bytes([3, 1]) + f64(9.81, -0.5, 5.0, 2.0, 3.0, 0.5, 0.01, 0.05))
+
+
+def hybrid_record(kind, stamp_ms=None, stamp=None, values=(0.0, 0.0, 0.0), covariance=None):
+    op = kind | (8 if covariance is not None else 0)
+    if stamp_ms is not None:
+        out = bytes([op | 4]) + struct.pack("<h", stamp_ms)
+    else:
+        out = bytes([op]) + f64(stamp)
+    if kind in (0, 1):
+        out += f64(*values)
+        if covariance is not None:
+            out += f64(*covariance)
+    return out
+
+
+def hybrid_seeds():
+    # 10 Hz AMCL and 20 Hz IMU estimates across the yaw cut, lookups between.
+    records = hybrid_record(0, stamp=100.0, values=(1.0, 2.0, 3.1)) + hybrid_record(1, stamp_ms=0, values=(0.1, 0.0, 0.01))
+    for k in range(10):
+        records += hybrid_record(1, stamp_ms=50, values=(0.1, 0.01 * k, -0.01 * k))
+        records += hybrid_record(2, stamp_ms=-20)
+        records += hybrid_record(0, stamp_ms=70, values=(1.0 + 0.1 * k, 2.0, -3.1 + 0.02 * k))
+        records += hybrid_record(2, stamp_ms=-35)
+    write("fuzz_hybrid_pose", "amcl_imu_interleaved", b"\0" + records)
+    # Out of order, replaced, too old (buffer of 2), gaps and extrapolation.
+    params = b"\1" + struct.pack("<H", 2) + f64(0.2, 0.05)
+    records = (hybrid_record(0, stamp=1.0, values=(0, 0, 0)) + hybrid_record(0, stamp=1.1, values=(1, 0, 0))
+               + hybrid_record(0, stamp=1.05, values=(2, 0, 0)) + hybrid_record(0, stamp=1.05, values=(3, 0, 0))
+               + hybrid_record(0, stamp=0.5, values=(4, 0, 0)) + hybrid_record(1, stamp=1.0, values=(0, 0, 0))
+               + hybrid_record(1, stamp=1.5, values=(0, 0, 0)) + hybrid_record(2, stamp=1.2)
+               + hybrid_record(2, stamp=1.52) + hybrid_record(2, stamp=1.56) + hybrid_record(3, stamp=0.0)
+               + hybrid_record(2, stamp=1.0))
+    write("fuzz_hybrid_pose", "small_buffer_order_gaps", params + records)
+    # Huge finite values 10 ms apart (interpolation must not overflow), NaN and inf (refused).
+    big, top = 1e308, 1.7976931348623157e308
+    records = (hybrid_record(0, stamp=0.0, values=(-big, big, big), covariance=[top] * 9)
+               + hybrid_record(0, stamp_ms=10, values=(big, -big, -big), covariance=[top] * 9)
+               + hybrid_record(1, stamp_ms=-10, values=(-big, big, -big), covariance=[top, -top, 0, 0, 5e-324, 0, 0, 0, top])
+               + hybrid_record(1, stamp_ms=10, values=(big, -big, big))
+               + hybrid_record(2, stamp_ms=-3) + hybrid_record(2, stamp_ms=-4)
+               + hybrid_record(0, stamp=float("nan"), values=(0, 0, 0))
+               + hybrid_record(1, stamp=1.0, values=(float("inf"), 0, 0))
+               + hybrid_record(0, stamp=2.0, values=(0, 0, 0), covariance=[float("nan")] + [0.0] * 8)
+               + hybrid_record(2, stamp=float("nan")) + hybrid_record(2, stamp=float("-inf")))
+    write("fuzz_hybrid_pose", "huge_and_non_finite", b"\0" + records)
+    write("fuzz_hybrid_pose", "bad_params", b"\1" + struct.pack("<H", 1) + f64(float("nan"), -1.0))
+
+
+def stepper_seeds():
+    # The default 200 x 100 scanner (0.9 deg columns, 0.45 deg rows from theta
+    # 120 deg up) at 0.95 m in a 5 m x 4.4 m room, the rows around the horizon.
+    def reading(a, e, hx=2.5, hy=2.2, z0=0.95, height=2.6):
+        theta = math.radians(120.0 - e * 0.45)
+        phi = math.radians(-90.0 + a * 0.9)
+        rho = ray_to_box(0.0, 0.0, phi, hx, hy)
+        dz = math.cos(theta)
+        s = math.sin(theta)
+        r = rho / s
+        z = z0 + r * dz
+        if z < 0.0:
+            r = -z0 / dz
+        elif z > height:
+            r = (height - z0) / dz
+        return struct.pack("<HHf", a, e, min(r, 40.0))
+
+    pose = pose6(0.0, 0.0, 0.95, 0.0, 0.0, 0.0)
+    room = b"".join(reading(a, e) for a in range(0, 200, 2) for e in range(62, 72))
+    write("fuzz_stepper_mapper", "room_slice_200x100", struct.pack("<H", 0) + b"\0" + grid_bytes(64, 64) + pose + room)
+    write("fuzz_stepper_mapper", "room_no_quantise_tilted", struct.pack("<H", 0) + bytes([2])
+          + grid_bytes(64, 64) + pose6(0.1, -0.2, 0.95, 0.02, -0.03, 0.5) + room[:4000])
+    # The paper's 800 x 400 scanner, slice params from the input, a coarse grid.
+    mask = (1 << 2) | (1 << 3)
+    slice_params = f32(0.9, 0.2, 10.0) + f64(100.0)
+    write("fuzz_stepper_mapper", "paper_800x400_slice_params", struct.pack("<H", mask) + struct.pack("<II", 800, 400)
+          + bytes([1 | 4]) + slice_params + grid_bytes(32, 32, (0.2, -3.2, -3.2, 0.0)) + pose
+          + b"".join(struct.pack("<HHf", a, e, 2.0 + 0.001 * a) for a in range(0, 800, 16) for e in (260, 266, 270)))
+    # Every field from the input: microstepping 1, 1.8 deg full steps, a full turn.
+    fields = (f32(1.8) + struct.pack("<III", 1, 200, 25) + f32(360.0, 45.0, 0.0, 99.0, 0.1, 12.0, 0.001, 0.0))
+    write("fuzz_stepper_mapper", "all_fields_full_turn", struct.pack("<H", 0xFFF) + fields + b"\0" + grid_bytes(48, 48)
+          + pose6(0.0, 0.0, 0.9, 0.0, 0.0, 0.0)
+          + b"".join(struct.pack("<HHf", a, e, 2.0) for a in range(0, 200, 5) for e in range(0, 25)))
+    # Bad readings: NaN, inf, negative, denormal, 1e38 ranges; steps outside the sweep.
+    bad = b"".join(struct.pack("<HHf", a, e, r) for a, e, r in [
+        (10, 66, float("nan")), (10, 66, float("inf")), (10, 66, -1.0), (10, 66, 1e-45), (10, 66, 1e38),
+        (200, 66, 2.0), (10, 100, 2.0), (65535, 65535, 2.0), (0, 0, 0.05), (199, 99, 40.0)])
+    write("fuzz_stepper_mapper", "bad_readings_far_pose", struct.pack("<H", 1 << 9) + f32(3e38) + b"\0"
+          + grid_bytes(16, 16) + pose6(1e300, 0.0, 0.95, 0.0, 0.0, 0.0) + bad)
+    raw = f64(1e300, 0, 0, 0.0, 0, 1, 0, 0.0, 0, 0, 1, 0.95)
+    write("fuzz_stepper_mapper", "raw_matrix_tiny_step", struct.pack("<H", 1 | 2) + f32(1e-30) + struct.pack("<I", 1)
+          + bytes([8]) + grid_bytes(16, 16) + raw + bad)
+
+
 def main():
     if os.path.isdir(OUT):
         shutil.rmtree(OUT)
@@ -521,6 +766,12 @@ def main():
     pff_seeds()
     floors_seeds()
     frontier_seeds()
+    insert_scan_seeds()
+    cloud_insertion_seeds()
+    amcl_seeds()
+    ekf_seeds()
+    hybrid_seeds()
+    stepper_seeds()
     total_files = total_bytes = 0
     for target in sorted(os.listdir(OUT)):
         files = os.listdir(os.path.join(OUT, target))

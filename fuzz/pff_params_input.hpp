@@ -20,11 +20,11 @@ inline travkit::pff::PffParams take_pff_params(Input& in) {
   if (has(1)) {
     const float x = in.take<float>(), y = in.take<float>(), z = in.take<float>();
     const float roll = in.take<float>(), pitch = in.take<float>(), yaw = in.take<float>();
-    p.T_base_sensor = travkit::make_pose(x, y, z, roll, pitch, yaw);
+    p.T_base_sensor = travkit::make_pose<double>(x, y, z, roll, pitch, yaw);
   }
   if (has(2)) {  // a raw matrix: the orthonormality check must catch it
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) p.T_base_sensor.matrix()(r, c) = in.take<float>();
+      for (int c = 0; c < 4; ++c) p.T_base_sensor.matrix()(r, c) = double(in.take<float>());
   }
   if (has(3)) p.floor_tolerance_m = in.take<float>();
   if (has(4)) p.min_obstacle_height_m = in.take<float>();

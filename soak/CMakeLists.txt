@@ -3,7 +3,7 @@
 # `scripts/soak` runs them at full length; ctest runs each with --quick.
 function(travkit_add_soak name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE travkit::travkit travkit_warnings)
+  target_link_libraries(${name} PRIVATE travkit::travkit travkit::sim travkit_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   if(TRAVKIT_BUILD_TESTS)
     add_test(NAME ${name}_quick COMMAND ${name} --quick)

@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
   const Pose3d T_base_lidar = travkit::make_pose<double>(0.0, 0.0, 0.45);
   travkit::pff::PffParams lidar_params;
   lidar_params.robot_height_m = 0.40f;
-  lidar_params.T_base_sensor = T_base_lidar.cast<float>();
+  lidar_params.T_base_sensor = T_base_lidar;
   std::vector<DriverFrame> lidar;
   {
     travkit::sim::Vlp16Simulator simulator(travkit::sensors::Vlp16Geometry::default_geometry(),
@@ -189,11 +189,11 @@ int main(int argc, char** argv) {
   // up and pitched 15 deg down, read straight from the depth image.
   const travkit::sensors::PinholeIntrinsics intrinsics = travkit::sensors::astra_preset();
   const Pose3d T_base_optical = travkit::make_pose<double>(0.1, 0.0, 0.35, 0.0, 0.26, 0.0) *
-                                Pose3d(travkit::sensors::T_body_optical().cast<double>());
+                                travkit::sensors::T_body_optical();
   travkit::pff::PffParams camera_params;
   camera_params.robot_height_m = 0.40f;
   camera_params.fov_deg = 60.0f;
-  camera_params.T_base_sensor = T_base_optical.cast<float>();
+  camera_params.T_base_sensor = T_base_optical;
   std::vector<std::vector<std::uint16_t>> depth;
   std::vector<Eigen::Vector3f> camera_gravity;
   {

@@ -1,12 +1,14 @@
 #pragma once
 // The command-line handling every example shares: --flag value and
-// --flag=value, switches, numbers checked to the last character, one error
-// type for a bad command line, and run_main, which turns what main's body
+// --flag=value, switches, numbers checked to the last character and to
+// their range, one error type for a bad command line and one for an input
+// of which nothing was usable, and run_main, which turns what main's body
 // throws into a one-line message and an exit code.
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +26,13 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// An input that was read but of which nothing was usable (every sample
+/// rejected, no points, no scans); the message names the likely cause.
+/// run_main prints it as one line and exits with 1.
+struct UnusableInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// A finite number, the whole of `text`. \throw UsageError naming `flag`.
 inline float parse_float(const std::string& flag, const std::string& text) {
   char* end = nullptr;
@@ -33,6 +42,55 @@ inline float parse_float(const std::string& flag, const std::string& text) {
     throw UsageError(flag + ": '" + text + "' is not a finite number");
   }
   return value;
+}
+
+/// `value` in at most six significant digits, for messages.
+inline std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+/// A finite number > 0, the whole of `text`: heights, sizes, resolutions.
+/// \throw UsageError naming `flag`.
+inline float parse_positive(const std::string& flag, const std::string& text) {
+  const float value = parse_float(flag, text);
+  if (!(value > 0.0f)) throw UsageError(flag + ": '" + text + "' must be > 0");
+  return value;
+}
+
+/// A finite number >= 0, the whole of `text`: margins, clearances, noise.
+/// \throw UsageError naming `flag`.
+inline float parse_non_negative(const std::string& flag, const std::string& text) {
+  const float value = parse_float(flag, text);
+  if (!(value >= 0.0f)) throw UsageError(flag + ": '" + text + "' must be >= 0");
+  return value;
+}
+
+/// A finite number in [lo, hi], or in (lo, hi] when `open_below`.
+/// \throw UsageError naming `flag` and the interval.
+inline float parse_in_range(const std::string& flag, const std::string& text, float lo, float hi,
+                            bool open_below = false) {
+  const float value = parse_float(flag, text);
+  if (!((open_below ? value > lo : value >= lo) && value <= hi)) {
+    throw UsageError(flag + ": '" + text + "' must be in " + (open_below ? "(" : "[") + number_text(double(lo)) +
+                     ", " + number_text(double(hi)) + "]");
+  }
+  return value;
+}
+
+/// A whole number in [lo, hi], the whole of `text` (counts: particles, runs).
+/// \throw UsageError naming `flag` and the interval.
+inline std::size_t parse_count(const std::string& flag, const std::string& text, std::size_t lo, std::size_t hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || value < 0 ||
+      static_cast<unsigned long long>(value) < lo || static_cast<unsigned long long>(value) > hi) {
+    throw UsageError(flag + ": '" + text + "' must be a whole number in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+  }
+  return static_cast<std::size_t>(value);
 }
 
 /// Exactly `count` comma-separated finite numbers. \throw UsageError naming `flag`.
@@ -139,9 +197,9 @@ inline int print_help(const char* help) {
 
 /// The whole of an example's main: returns `body()`, or, when it throws, prints
 /// "program: message" on stderr (the message through `report.format`) and
-/// returns 2 for a UsageError, `report.travkit_error_exit` for a
-/// travkit::Error and 1 for any other std::exception (an output file that
-/// could not be written).
+/// returns 2 for a UsageError, 1 for an UnusableInput,
+/// `report.travkit_error_exit` for a travkit::Error and 1 for any other
+/// std::exception (an output file that could not be written).
 template <class Body>
 int run_main(const char* program, const ErrorReport& report, Body&& body) {
   const auto fail = [&](const std::exception& e, int exit_code) {
@@ -152,6 +210,8 @@ int run_main(const char* program, const ErrorReport& report, Body&& body) {
     return body();
   } catch (const UsageError& e) {
     return fail(e, 2);
+  } catch (const UnusableInput& e) {
+    return fail(e, 1);
   } catch (const travkit::Error& e) {
     return fail(e, report.travkit_error_exit);
   } catch (const std::exception& e) {

@@ -1,7 +1,8 @@
 #pragma once
 // travkit's umbrella header: every block that needs no optional dependency.
-// Adapters (travkit/adapters/pcl.hpp, octomap.hpp) are included on their own,
-// and so are the papers' experiments (travkit/experiments/).
+// Adapters (travkit/adapters/pcl.hpp, octomap.hpp) are included on their own.
+// The simulator is a component of its own (travkit::sim, travkit/sim/sim.hpp),
+// and the papers' experiments live with the examples (examples/experiments/).
 #include "travkit/version.hpp"
 #include "travkit/core/core.hpp"
 #include "travkit/exploration/exploration.hpp"
@@ -11,5 +12,4 @@
 #include "travkit/mapping/mapping.hpp"
 #include "travkit/pff/pff.hpp"
 #include "travkit/sensors/sensors.hpp"
-#include "travkit/sim/sim.hpp"
 #include "travkit/viz/viz.hpp"

@@ -16,6 +16,13 @@ endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE travkit::travkit)
 
+# The simulator is a component of its own: only travkit::sim sees it.
+if(NOT CONSUMER_TRAVKIT_SOURCE_DIR)
+  find_package(travkit REQUIRED COMPONENTS sim)
+endif()
+add_executable(consumer_sim sim.cpp)
+target_link_libraries(consumer_sim PRIVATE travkit::sim)
+
 if(CONSUMER_WITH_ADAPTERS)
   find_package(travkit REQUIRED COMPONENTS pcl octomap)
   add_executable(consumer_adapters adapters.cpp)

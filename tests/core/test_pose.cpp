@@ -2,6 +2,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
 using travkit::kPi;
 
 TEST_CASE("make_pose and roll_pitch_yaw are inverse", "[core][pose]") {
@@ -42,4 +46,28 @@ TEST_CASE("Pose2 composition, inverse and transform agree with 3D poses", "[core
   const Eigen::Vector2d p = a.transform({1.0, 0.0});
   CHECK(p.x() == Approx(1.0 + std::cos(0.5)));
   CHECK(p.y() == Approx(-2.0 + std::sin(0.5)));
+}
+
+TEST_CASE("planar() projects a 6-DOF pose to x, y, yaw and inverts to_pose3", "[core][pose]") {
+  const travkit::Pose2 p{1.5, -2.0, 2.5};
+  const travkit::Pose2 back = travkit::planar(p.to_pose3(0.7));
+  CHECK(back.x == Approx(p.x));
+  CHECK(back.y == Approx(p.y));
+  CHECK(back.yaw == Approx(p.yaw));
+  // Roll and pitch do not change the heading of the projected x axis.
+  const travkit::Pose3 tilted = travkit::make_pose(3.0, 4.0, 1.0, 0.2, -0.3, -1.0);
+  const travkit::Pose2 q = travkit::planar(tilted);
+  CHECK(q.x == 3.0);
+  CHECK(q.y == 4.0);
+  const Eigen::Vector3d x_axis = tilted.linear().col(0);
+  CHECK(q.yaw == Approx(std::atan2(x_axis.y(), x_axis.x())));
+  CHECK(q.yaw == Approx(-1.0));
+  // The default scalar is double: poses cross the API in double.
+  STATIC_REQUIRE(std::is_same_v<decltype(travkit::make_pose(0.0, 0.0, 0.0)), travkit::Pose3>);
+  CHECK(travkit::planar(travkit::make_pose<float>(1.0f, 2.0f, 0.0f, 0.0f, 0.0f, 0.5f)).yaw == Approx(0.5));
+  CHECK(travkit::is_finite(p));
+  CHECK_FALSE(travkit::is_finite(travkit::Pose2{0.0, std::nan(""), 0.0}));
+  travkit::Pose3 bad = tilted;
+  bad.translation().z() = std::numeric_limits<double>::infinity();
+  CHECK_FALSE(travkit::is_finite(bad));
 }

@@ -1,4 +1,4 @@
-#include "travkit/experiments/sales_floor_layers.hpp"
+#include "experiments/sales_floor_layers.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-#include "travkit/experiments/table4.hpp"
+#include "experiments/table4.hpp"
 
 #include <catch2/catch.hpp>
 

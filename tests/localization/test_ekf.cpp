@@ -13,6 +13,8 @@
 #include "travkit/localization/models/component_measurement.hpp"
 #include "travkit/localization/models/constant_velocity.hpp"
 #include "travkit/localization/models/range_bearing_measurement.hpp"
+#include "travkit/localization/models/uav_model.hpp"
+#include "travkit/localization/models/uav_observation.hpp"
 #include "travkit/localization/models/unicycle_model.hpp"
 
 using travkit::localization::chi_square_quantile;
@@ -249,4 +251,56 @@ TEST_CASE("Joseph form keeps the covariance symmetric positive definite with a n
     REQUIRE(ekf.covariance() == ekf.covariance().transpose());
     REQUIRE(ekf.covariance().ldlt().vectorD().minCoeff() > 0.0);
   }
+}
+
+TEST_CASE("a noise matrix that is not a covariance is refused, never absorbed", "[localization][ekf]") {
+  // Found by fuzz_ekf: R = diag(1e-312, 3e258, 7e-310, -2e-185, -2e-185, -2e-185)
+  // in a UAV velocity update kept S positive definite, was accepted and left
+  // P with a variance of -2.35e-185.
+  models::UavModel uav;
+  models::UavVelocityObservation velocity;
+  velocity.printed_rotation = true;
+  Ekf<10> drone;
+  REQUIRE(drone.predict(uav, 0.05, Eigen::Vector4d(0.05, -0.1, 0.2, 0.3)) == EkfStatus::kOk);
+  Eigen::Matrix<double, 6, 1> z;
+  z << 0.4, 7.6e-322, 1.06e-314, 5.3e-315, -2.35e-185, 4.07e-312;
+  Eigen::Matrix<double, 6, 1> r;
+  r << 1.35675e-312, 3.3633675e258, 6.8565698e-310, -2.3535586e-185, -2.353439e-185, -2.3534383e-185;
+  const auto x = drone.state();
+  const auto P = drone.covariance();
+  CHECK(drone.update(velocity, z, r.asDiagonal().toDenseMatrix()).status == EkfStatus::kRejectedSingular);
+  CHECK((drone.state() == x && drone.covariance() == P));
+  r.tail<3>().setZero();  // zero variances are a covariance; the result decides
+  const auto zero_noise = drone.update(velocity, z, r.asDiagonal().toDenseMatrix());
+  CHECK((zero_noise.accepted() || zero_noise.status == EkfStatus::kRejectedSingular));
+  CHECK((drone.covariance().diagonal().array() >= 0.0).all());
+
+  // An indefinite R with positive variances, and a negative one, are refused.
+  models::UnicycleModel model;
+  models::RangeBearingMeasurement<3> sensor;
+  sensor.landmark = {4.0, 2.0};
+  Ekf<3> ekf(Eigen::Vector3d(1.0, 2.0, 0.5), 0.01 * Eigen::Matrix3d::Identity());
+  const Eigen::Vector2d fix = sensor.h(ekf.state()) + Eigen::Vector2d(0.05, 0.01);
+  Eigen::Matrix2d indefinite;
+  indefinite << 0.01, 0.02, 0.02, 0.01;
+  CHECK(ekf.update(sensor, fix, indefinite).status == EkfStatus::kRejectedSingular);
+  CHECK(ekf.update(sensor, fix, Eigen::Vector2d(0.01, -1e-6).asDiagonal().toDenseMatrix()).status ==
+        EkfStatus::kRejectedSingular);
+  CHECK(ekf.rejected_updates() == 2);
+  // A singular R (J J^T) and an asymmetric one with a positive definite
+  // symmetric part are covariances as the update uses them.
+  const Eigen::Vector2d j(0.1, 0.02);
+  CHECK(ekf.update(sensor, fix, j * j.transpose() + 1e-3 * Eigen::Matrix2d::Identity()).accepted());
+  Eigen::Matrix2d asymmetric;
+  asymmetric << 0.01, 0.003, -0.003, 0.0004;
+  CHECK(ekf.update(sensor, fix, asymmetric).accepted());
+  CHECK(ekf.update(sensor, fix, j * j.transpose()).accepted());
+
+  // A process model whose Q has a negative variance (parameters never validated).
+  models::ConstantVelocityModel<1> bad;
+  bad.acceleration_density = -1.0;
+  Ekf<2> cv;
+  CHECK(cv.predict(bad, 0.1, NoInput{}) == EkfStatus::kRejectedSingular);
+  CHECK(cv.rejected_predictions() == 1);
+  CHECK(cv.covariance() == Eigen::Matrix2d::Identity());
 }

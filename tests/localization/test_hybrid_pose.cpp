@@ -134,3 +134,41 @@ TEST_CASE("HybridPose buffers are bounded, sort out-of-order input and drop non-
   hybrid.clear();
   CHECK(hybrid.planar_size() == 0);
 }
+
+TEST_CASE("HybridPose interpolates huge finite estimates without overflowing", "[localization][hybrid]") {
+  // Found by fuzz_hybrid_pose: x = -1e308 and 1e308 10 ms apart gave
+  // a + t (b - a) = inf (and NaN at t = 0), angles 1e308 apart an inf yaw,
+  // covariances near DBL_MAX an inf entry.
+  const double big = 1e308, max = std::numeric_limits<double>::max();
+  HybridPose hybrid;
+  REQUIRE(hybrid.add(Pose2Estimate{0.00, Pose2{-big, big, big}, max * Eigen::Matrix3d::Ones()}) ==
+          BufferResult::kAppended);
+  REQUIRE(hybrid.add(Pose2Estimate{0.01, Pose2{big, -big, -big}, max * Eigen::Matrix3d::Ones()}) ==
+          BufferResult::kAppended);
+  REQUIRE(hybrid.add(attitude(0.00, -big, big, -big, max)) == BufferResult::kAppended);
+  REQUIRE(hybrid.add(attitude(0.01, big, -big, big, max)) == BufferResult::kAppended);
+  for (const double stamp : {0.0, 0.001, 0.003, 0.005, 0.007, 0.0099, 0.01}) {
+    const auto pose = hybrid.pose_at(stamp);
+    REQUIRE(pose);
+    CHECK(pose->pose.matrix().allFinite());
+    CHECK(pose->covariance.allFinite());
+    const auto p = hybrid.planar_at(stamp);
+    CHECK(p->pose.x >= -big);
+    CHECK(p->pose.x <= big);
+    CHECK(p->covariance(0, 1) == max);
+    if (stamp > 0.0 && stamp < 0.01) {  // interpolated, not an end estimate held as it is
+      CHECK(p->pose.yaw >= -travkit::kPi<double>);
+      CHECK(p->pose.yaw < travkit::kPi<double>);
+    }
+  }
+  // Ordinary values interpolate as before.
+  hybrid.clear();
+  hybrid.add(planar(1.0, 1.0, -2.0, 3.0));
+  hybrid.add(planar(1.1, 2.0, -4.0, -3.0));
+  hybrid.add(attitude(1.0, 0.0, 0.0, 0.0));
+  hybrid.add(attitude(1.1, 0.0, 0.0, 0.0));
+  const auto mid = hybrid.planar_at(1.05);
+  CHECK(mid->pose.x == Approx(1.5));
+  CHECK(mid->pose.y == Approx(-3.0));
+  CHECK(std::abs(mid->pose.yaw) == Approx(travkit::kPi<double>).margin(1e-9));  // across the cut, not through 0
+}

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "travkit/mapping/occupancy_grid.hpp"
+
 #include <cmath>
 #include <limits>
 #include <vector>

@@ -323,3 +323,34 @@ TEST_CASE("mark_hits marks chosen beam ends, optionally deeper, and clears nothi
   CHECK_THROWS_WITH(travkit::mapping::mark_hits(deep, scan, Pose2{}, [](std::size_t) { return true; }, -1.0),
                     Catch::Contains("depth_m"));
 }
+
+TEST_CASE("insert_scan: absurd per-call data has a documented result, never UB", "[mapping][insertion][contract]") {
+  travkit::mapping::OccupancyGrid grid(100, 100, 0.05, {-2.5, -2.5, 0.0});
+  travkit::LaserScan scan;
+  scan.angle_min = -1.0f;
+  scan.angle_increment = 0.5f;
+  scan.range_min = 0.1f;
+  scan.range_max = std::numeric_limits<float>::infinity();
+  scan.ranges = {1e12f, 3e38f, std::numeric_limits<float>::infinity(), 1.0f, -5.0f};
+  // A 1e12 m hit with range_max = inf clears to the border and marks nothing outside.
+  const travkit::mapping::InsertionStats stats = travkit::mapping::insert_scan(grid, scan, {0.0, 0.0, 0.0});
+  CHECK(stats.beams_hit == 3u);
+  CHECK(stats.beams_cleared == 1u);
+  CHECK(stats.beams_ignored == 1u);
+  CHECK(stats.beams_outside == 3u);  // the two huge hits and the 3 m clearing beam leave the 5 m grid
+  // A pose far from the grid: every beam misses it.
+  const travkit::mapping::InsertionStats far = travkit::mapping::insert_scan(grid, scan, {1e300, -1e300, 0.0});
+  CHECK(far.cells_updated == 0u);
+  // A beam a thousand kilometres long that ends inside still marks its end cell.
+  travkit::LaserScan long_beam = scan;
+  long_beam.angle_min = 0.0f;
+  long_beam.ranges = {1e6f + 1.0f};
+  travkit::mapping::insert_scan(grid, long_beam, {-1e6, 0.0, 0.0});
+  CHECK(grid.state(70, 50) == travkit::CellState::kOccupied);
+  // A NaN pose or a broken header is an error with a message.
+  CHECK_THROWS_WITH(travkit::mapping::insert_scan(grid, scan, {std::nan(""), 0.0, 0.0}), Catch::Contains("T_map_sensor"));
+  CHECK_THROWS_WITH(travkit::mapping::mark_hits(grid, scan, {0.0, std::nan(""), 0.0}, [](std::size_t) { return true; }),
+                    Catch::Contains("T_map_sensor"));
+  scan.range_max = std::numeric_limits<float>::quiet_NaN();
+  CHECK_THROWS_WITH(travkit::mapping::insert_scan(grid, scan, {0.0, 0.0, 0.0}), Catch::Contains("range_max"));
+}

@@ -32,7 +32,7 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
     if (!q.allFinite()) { ++r.invalid; continue; }
     const Eigen::Vector3f b = t.apply(q.x(), q.y(), q.z());
     const float d2 = b.x() * b.x() + b.y() * b.y();
-    if (!(d2 >= p.range_min_m * p.range_min_m && d2 <= p.range_max_m * p.range_max_m)) { ++r.range; continue; }
+    if (!(d2 >= p.range_min_m * p.range_min_m && d2 < p.range_max_m * p.range_max_m)) { ++r.range; continue; }
     const float z = b.z();
     const bool obstacle = z >= p.min_obstacle_height_m && z <= p.robot_height_m;
     const bool floor = z >= -p.hole_depth_m && z <= p.floor_tolerance_m;

@@ -50,7 +50,7 @@ TEST_CASE("DepthImageFilter::process() allocates nothing after the first frame",
     }
   }
   travkit::pff::PffParams params;
-  params.T_base_sensor = travkit::make_pose<float>(0.0f, 0.0f, 0.5f, 0.0f, 0.3f, 0.0f) * travkit::sensors::T_body_optical();
+  params.T_base_sensor = travkit::make_pose<double>(0.0, 0.0, 0.5, 0.0, 0.3, 0.0) * travkit::sensors::T_body_optical();
   travkit::pff::DepthImageFilter filter(params, k);
   const Eigen::Vector3f g1(0.0f, -9.0f, 3.0f), g2(0.5f, -9.5f, 2.0f);
   filter.process(frames[0].data(), k.width, k.height);

@@ -23,9 +23,9 @@ TEST_CASE("PffParams::validate names the field and its range", "[pff][params]") 
   };
   p.robot_height_m = 0.0f;
   fails_with("robot_height_m = 0 must be finite and > 0");
-  p.T_base_sensor.translation().x() = std::numeric_limits<float>::quiet_NaN();
+  p.T_base_sensor.translation().x() = std::numeric_limits<double>::quiet_NaN();
   fails_with("T_base_sensor has a non-finite entry");
-  p.T_base_sensor.linear() *= 2.0f;
+  p.T_base_sensor.linear() *= 2.0;
   fails_with("rotation is not orthonormal");
   p.floor_tolerance_m = -0.01f;
   fails_with("floor_tolerance_m = -0.01 must be finite and >= 0");
@@ -62,7 +62,7 @@ TEST_CASE("PffParams::validate names the field and its range", "[pff][params]") 
   fails_with("min_hole_points = 0 must be >= 1");
   p.wall_policy = travkit::pff::StairWallPolicy::kFixedDistance;
   p.fixed_wall_distance_m = 100.0f;
-  fails_with("fixed_wall_distance_m = 100 must be in [range_min_m, range_max_m]");
+  fails_with("fixed_wall_distance_m = 100 must be in [range_min_m, range_max_m)");
 }
 
 TEST_CASE("PffParams::validate refuses a bin finer than 360 / 2^18 deg even in a tiny field of view",

@@ -281,7 +281,7 @@ TEST_CASE("real Kinect frame: cloud and depth image paths agree", "[pff][real][k
   CHECK(zeros == 35625);
 
   PffParams params;
-  params.T_base_sensor = travkit::make_pose<float>(0.0f, 0.0f, 1.0f, 0.0f, travkit::deg_to_rad(45.0f), 0.0f) *
+  params.T_base_sensor = travkit::make_pose<double>(0.0, 0.0, 1.0, 0.0, travkit::deg_to_rad(45.0), 0.0) *
                          travkit::sensors::T_body_optical();
   params.robot_height_m = 1.0f;
   params.fov_deg = 90.0f;
@@ -494,7 +494,7 @@ TEST_CASE("real Kinect v2 stair frame levelled by its IMU: first riser distance"
   const Eigen::Vector3f gravity_opt(float(-acc.y()), float(-acc.z()), float(acc.x()));
 
   PffParams params;
-  params.T_base_sensor = travkit::make_pose<float>(0.0f, 0.0f, float(h_f)) * travkit::sensors::T_body_optical();
+  params.T_base_sensor = travkit::make_pose<double>(0.0, 0.0, double(h_f)) * travkit::sensors::T_body_optical();
   params.robot_height_m = 0.40f;
   params.fov_deg = 90.0f;
   params.resolution_deg = 0.4f;

@@ -108,8 +108,8 @@ TEST_CASE("optical and body frames are related by a fixed rotation", "[sensors][
   CHECK((R * Eigen::Vector3f::UnitZ() - Eigen::Vector3f::UnitX()).norm() == 0.f);   // forward
   CHECK((R * Eigen::Vector3f::UnitX() + Eigen::Vector3f::UnitY()).norm() == 0.f);   // right = -left
   CHECK((R * Eigen::Vector3f::UnitY() + Eigen::Vector3f::UnitZ()).norm() == 0.f);   // down = -up
-  CHECK((T_body_optical().linear() - R).norm() == 0.f);
-  CHECK(T_body_optical().translation().norm() == 0.f);
+  CHECK((T_body_optical().linear().cast<float>() - R).norm() == 0.f);
+  CHECK(T_body_optical().translation().norm() == 0.0);
 }
 
 TEMPLATE_TEST_CASE("back-projecting a plane at 2 m matches the closed form", "[sensors][depth_camera]",

@@ -114,3 +114,19 @@ TEST_CASE("StepperLidarParams::validate names the field and its range", "[sensor
                       Contains("step_settle_s = -1 must be finite and >= 0"));
   REQUIRE_THROWS_WITH(StepperLidar(with([](auto& p) { p.microstepping = 5; })), Contains("microstepping = 5"));
 }
+
+TEST_CASE("a tiny full step cannot let an absurd step count through", "[sensors][stepper_lidar]") {
+  // Found by fuzz_stepper_mapper: with full_step_deg = 1e-30 every span /
+  // steps is a "whole number" of microsteps, so 4e9 readings per sweep passed
+  // and StepperSliceMapper tried to tabulate 32 GB of sines.
+  StepperLidarParams p;
+  p.full_step_deg = 1e-30f;
+  p.microstepping = 1;
+  p.azimuth_steps = 4000000000u;
+  REQUIRE_THROWS_WITH(p.validate(), Contains("azimuth_steps = 4000000000 must be <= kMaxSteps = 65536"));
+  p.azimuth_steps = StepperLidarParams::kMaxSteps;
+  p.elevation_steps = StepperLidarParams::kMaxSteps + 1;
+  REQUIRE_THROWS_WITH(p.validate(), Contains("elevation_steps = 65537 must be <= kMaxSteps"));
+  p.elevation_steps = 400;
+  REQUIRE_NOTHROW(p.validate());
+}

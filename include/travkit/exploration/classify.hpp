@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "travkit/core/error.hpp"
+#include "travkit/core/grid.hpp"
 #include "travkit/core/pose.hpp"
 #include "travkit/exploration/classified_grid.hpp"
 #include "travkit/io/pnm.hpp"
@@ -49,40 +50,10 @@ struct ClassificationParams {
   }
 };
 
-/// The Grid concept: what classify() needs from a user's grid type G.
-///   g.width(), g.height()   int [cells]; cell (i, j), i along the origin's +x
-///   g.resolution()          double [m], finite and > 0
-///   g.origin()              Pose2 of cell (0, 0)'s lower-left corner
-///   g.occupancy(i, j)       float P(occupied) in [0, 1]; NaN or any value
-///                           outside [0, 1] means unknown
-template <class G, class = void>
-struct is_grid : std::false_type {};
-template <class G>
-struct is_grid<G, std::void_t<decltype(int(std::declval<const G&>().width())),
-                              decltype(int(std::declval<const G&>().height())),
-                              decltype(double(std::declval<const G&>().resolution())),
-                              decltype(Pose2(std::declval<const G&>().origin())),
-                              decltype(float(std::declval<const G&>().occupancy(0, 0)))>> : std::true_type {};
-
-/// nav_msgs/OccupancyGrid data seen as a Grid: row-major from cell (0, 0),
-/// rows along +y; -1 (and anything outside 0..100) is unknown, v in 0..100
-/// is P = v / 100. The data is not copied and must outlive the view.
-struct RosGridView {
-  int width_cells = 0;
-  int height_cells = 0;
-  double resolution_m = 0.05;
-  Pose2 origin_pose;
-  const std::int8_t* data = nullptr;  ///< width_cells * height_cells values
-
-  [[nodiscard]] int width() const noexcept { return width_cells; }
-  [[nodiscard]] int height() const noexcept { return height_cells; }
-  [[nodiscard]] double resolution() const noexcept { return resolution_m; }
-  [[nodiscard]] Pose2 origin() const noexcept { return origin_pose; }
-  [[nodiscard]] float occupancy(int i, int j) const noexcept {
-    const int v = data[std::size_t(j) * std::size_t(width_cells) + std::size_t(i)];
-    return v < 0 || v > 100 ? -1.0f : float(v) / 100.0f;
-  }
-};
+/// The Grid concept (core/grid.hpp) and the in-place view of
+/// nav_msgs/OccupancyGrid data, under the names exploration always had.
+using travkit::is_grid;
+using travkit::RosGridView;
 
 /// A map_server PGM (io::read_pnm_file) seen as a Grid: image row 0 is the
 /// top of the map, so cell (i, j) is pixel (i, height - 1 - j), and
@@ -115,7 +86,7 @@ void classify_window(const Grid& grid, const ClassificationParams& params, const
                      ClassifiedGrid& out) {
   static_assert(is_grid<Grid>::value,
                 "classify: the grid type needs width(), height(), resolution(), origin() and occupancy(i, j); "
-                "see the Grid concept in travkit/exploration/classify.hpp");
+                "see the Grid concept in travkit/core/grid.hpp");
   params.validate();
   const CellWindow w = window.clipped(out.width(), out.height());
   for (int j = w.j_begin; j < w.j_end; ++j) {
@@ -129,7 +100,7 @@ template <class Grid>
 void classify(const Grid& grid, const ClassificationParams& params, ClassifiedGrid& out) {
   static_assert(is_grid<Grid>::value,
                 "classify: the grid type needs width(), height(), resolution(), origin() and occupancy(i, j); "
-                "see the Grid concept in travkit/exploration/classify.hpp");
+                "see the Grid concept in travkit/core/grid.hpp");
   params.validate();
   out.reset(grid.width(), grid.height(), double(grid.resolution()), Pose2(grid.origin()));
   classify_window(grid, params, CellWindow::whole(out.width(), out.height()), out);

@@ -2,12 +2,11 @@
 // Umbrella header of travkit's exploration (paper 003 Sec. 4.2): cell
 // classification, the median filter, frontier cells and regions, the valid
 // area, full and incremental detection, passability, path distances, goal
-// choice, the grid planner, and the auto-mapping loop in the simulator with
-// its scoring.
+// choice and the grid planner. The auto-mapping loop in the simulator and its
+// scoring are in the sim component (travkit/sim/exploration/).
 #include "travkit/exploration/classified_grid.hpp"
 #include "travkit/exploration/classify.hpp"
 #include "travkit/exploration/distance_field.hpp"
-#include "travkit/exploration/exploration_scoring.hpp"
 #include "travkit/exploration/frontier_cells.hpp"
 #include "travkit/exploration/frontier_detector.hpp"
 #include "travkit/exploration/frontier_regions.hpp"
@@ -16,6 +15,4 @@
 #include "travkit/exploration/median_filter.hpp"
 #include "travkit/exploration/passability.hpp"
 #include "travkit/exploration/scan_window.hpp"
-#include "travkit/exploration/sim_exploration_config.hpp"
-#include "travkit/exploration/simulated_exploration.hpp"
 #include "travkit/exploration/valid_area.hpp"

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <random>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -24,7 +26,7 @@
 #include "travkit/localization/particle_resampling.hpp"
 #include "travkit/localization/particle_rng.hpp"
 #include "travkit/localization/pose2_estimate.hpp"
-#include "travkit/mapping/occupancy_grid.hpp"
+#include "travkit/core/grid.hpp"
 
 namespace travkit::localization {
 
@@ -34,6 +36,30 @@ struct Particle {
   Pose2 pose;
   double weight = 0.0;
 };
+
+/// Why the last update() did or did not run the filter.
+enum class AmclStatus : std::uint8_t {
+  kUpdated,             ///< motion, weighting, estimate and resampling ran
+  kMotionOnly,          ///< the scan had no usable beam: particles moved, weights kept
+  kBelowMotionThreshold,  ///< odometry moved less than the update thresholds: nothing ran
+  kNotInitialized,      ///< initialize() or initialize_global() has not been called
+  kOdometryRejected,    ///< the odometry pose, or its increment, was not finite: skipped, state kept
+  kScanRejected,        ///< the scan's header failed LaserScan::check_header, or T_base_sensor
+                        ///< was not finite: skipped, state kept
+};
+
+/// A short name of a status, for logs.
+[[nodiscard]] inline const char* to_string(AmclStatus status) noexcept {
+  switch (status) {
+    case AmclStatus::kUpdated: return "updated";
+    case AmclStatus::kMotionOnly: return "motion only (no usable beam)";
+    case AmclStatus::kBelowMotionThreshold: return "below the motion threshold";
+    case AmclStatus::kNotInitialized: return "not initialised";
+    case AmclStatus::kOdometryRejected: return "odometry rejected (not finite)";
+    case AmclStatus::kScanRejected: return "scan rejected (bad header or sensor pose)";
+  }
+  return "unknown";
+}
 
 /// What the last filter update did.
 struct AmclUpdateStats {
@@ -66,19 +92,45 @@ struct AmclUpdateStats {
 ///    then low-variance selection of n minus the random particles.
 /// The buffers are sized for max_particles at construction; after the
 /// first scan sets the end-point buffer, an update allocates nothing.
-class Amcl {
+///
+/// Per-call data is checked: a non-finite odometry pose (or increment), a
+/// scan whose header fails LaserScan::check_header or a non-finite sensor
+/// pose is skipped with a status saying so (last_status(), and counted in
+/// rejected_updates()); the filter keeps its state and the next good input
+/// continues from the last good odometry pose, so bad lines in a log never
+/// turn the particles into NaN.
+///
+/// `Engine` is the random engine (any UniformRandomBitGenerator giving full
+/// 32- or 64-bit words); `Amcl` is the seeded std::mt19937_64 default.
+template <class Engine>
+class BasicAmcl {
  public:
-  /// Keeps no reference to `map`: the likelihood field and the list of
-  /// free cells are built from it here.
-  /// \throw travkit::Error when params fail validate().
-  Amcl(const mapping::OccupancyGrid& map, const AmclParams& params, std::uint64_t seed)
-      : params_((params.validate(), params)), field_(map, params.likelihood), rng_(seed),
-        bins_(2 * params.max_particles, params.bin_xy_m, params.bin_yaw_rad), resolution_(map.resolution()),
-        width_(map.width()), origin_(map.origin()) {
-    for (int j = 0; j < map.height(); ++j) {
-      for (int i = 0; i < map.width(); ++i) {
-        if (map.state(i, j) == mapping::CellState::kFree) {
-          free_cells_.push_back(std::uint32_t(j) * std::uint32_t(map.width()) + std::uint32_t(i));
+  /// From any grid meeting the Grid concept of core/grid.hpp (travkit's
+  /// OccupancyGrid, a RosGridView over a nav_msgs/OccupancyGrid, a user's
+  /// type), by its own free/occupied thresholds. Keeps no reference to
+  /// `map`: the likelihood field and the list of free cells are built here.
+  /// \throw travkit::Error when params fail validate() or the grid fails check_grid.
+  template <class Grid, class = std::enable_if_t<is_grid_v<Grid>>>
+  BasicAmcl(const Grid& map, const AmclParams& params, std::uint64_t seed)
+      : BasicAmcl(map, params, BasicParticleRng<Engine>(seed)) {}
+
+  /// The same with the caller's engine, e.g. one shared with the rest of a
+  /// simulation, or a faster one than mt19937_64.
+  template <class Grid, class = std::enable_if_t<is_grid_v<Grid>>>
+  BasicAmcl(const Grid& map, const AmclParams& params, Engine engine)
+      : BasicAmcl(map, params, BasicParticleRng<Engine>(std::move(engine))) {}
+
+ private:
+  template <class Grid>
+  BasicAmcl(const Grid& map, const AmclParams& params, BasicParticleRng<Engine> rng)
+      : params_((params.validate(), params)), field_(map, params.likelihood), rng_(std::move(rng)),
+        bins_(2 * params.max_particles, params.bin_xy_m, params.bin_yaw_rad), resolution_(double(map.resolution())),
+        width_(int(map.width())), origin_(Pose2(map.origin())) {
+    const GridThresholds thresholds = grid_thresholds(map);
+    for (int j = 0; j < int(map.height()); ++j) {
+      for (int i = 0; i < width_; ++i) {
+        if (cell_state(map, i, j, thresholds) == CellState::kFree) {
+          free_cells_.push_back(std::uint32_t(j) * std::uint32_t(width_) + std::uint32_t(i));
         }
       }
     }
@@ -89,6 +141,7 @@ class Amcl {
     indices_.reserve(params.max_particles);
   }
 
+ public:
   /// max_particles particles drawn from N(mean, covariance), covariance over
   /// (x [m], y [m], yaw [rad]).
   /// \throw travkit::Error unless mean is finite and covariance finite,
@@ -145,32 +198,18 @@ class Amcl {
 
   /// One step with the odometry pose `odometry` (base in the odometry
   /// frame) and `scan`, taken by the sensor at T_base_sensor on the robot.
-  /// Returns true when the filter ran (see the class comment); false when
-  /// the motion was below the thresholds or the filter is not initialised.
+  /// Returns true when the filter ran (kUpdated or kMotionOnly); otherwise
+  /// last_status() says why not. Never throws for bad per-call data.
   bool update(const Pose2& odometry, const LaserScan& scan, const Pose2& T_base_sensor) {
-    if (particles_.empty()) return false;
-    if (!has_odometry_) {
-      odometry_last_ = odometry;
-      has_odometry_ = true;
-    }
-    const Pose2 delta = odometry_last_.inverse() * odometry;
-    const bool moved = std::hypot(delta.x, delta.y) >= params_.update_min_distance_m ||
-                       std::abs(delta.yaw) >= params_.update_min_angle_rad;
-    if (!moved && !force_) return false;
-    move(odometry);
-    stats_ = AmclUpdateStats{};
-    field_.endpoints(scan, T_base_sensor, endpoints_);
-    stats_.beams_used = endpoints_.size();
-    if (endpoints_.empty()) {  // nothing to weigh the particles with: motion only
-      compute_estimate(scan.stamp);
-      stats_.particles = particles_.size();
-      return true;
-    }
-    weigh();
-    compute_estimate(scan.stamp);
-    resample();
-    return true;
+    status_ = step(odometry, scan, T_base_sensor);
+    if (status_ == AmclStatus::kOdometryRejected || status_ == AmclStatus::kScanRejected) ++rejected_;
+    return status_ == AmclStatus::kUpdated || status_ == AmclStatus::kMotionOnly;
   }
+
+  /// Why the last update() did or did not run.
+  [[nodiscard]] AmclStatus last_status() const noexcept { return status_; }
+  /// update() calls skipped for bad data (kOdometryRejected, kScanRejected) since construction.
+  [[nodiscard]] std::size_t rejected_updates() const noexcept { return rejected_; }
 
   /// The weighted mean pose and covariance of the last update (of the
   /// initial particles before one), stamped with the scan's stamp.
@@ -182,6 +221,35 @@ class Amcl {
   [[nodiscard]] std::size_t free_cell_count() const noexcept { return free_cells_.size(); }
 
  private:
+  AmclStatus step(const Pose2& odometry, const LaserScan& scan, const Pose2& T_base_sensor) {
+    if (particles_.empty()) return AmclStatus::kNotInitialized;
+    if (!is_finite(odometry)) return AmclStatus::kOdometryRejected;
+    if (scan.header_problem() != nullptr || !is_finite(T_base_sensor)) return AmclStatus::kScanRejected;
+    if (!has_odometry_) {
+      odometry_last_ = odometry;
+      has_odometry_ = true;
+    }
+    const Pose2 delta = odometry_last_.inverse() * odometry;
+    // Finite poses far apart (1e308 and -1e308) can still give an infinite increment.
+    if (!is_finite(delta)) return AmclStatus::kOdometryRejected;
+    const bool moved = std::hypot(delta.x, delta.y) >= params_.update_min_distance_m ||
+                       std::abs(delta.yaw) >= params_.update_min_angle_rad;
+    if (!moved && !force_) return AmclStatus::kBelowMotionThreshold;
+    move(odometry);
+    stats_ = AmclUpdateStats{};
+    field_.endpoints(scan, T_base_sensor, endpoints_);
+    stats_.beams_used = endpoints_.size();
+    if (endpoints_.empty()) {  // nothing to weigh the particles with: motion only
+      compute_estimate(scan.stamp);
+      stats_.particles = particles_.size();
+      return AmclStatus::kMotionOnly;
+    }
+    weigh();
+    compute_estimate(scan.stamp);
+    resample();
+    return AmclStatus::kUpdated;
+  }
+
   void start() {
     force_ = true;
     has_odometry_ = false;  // the next odometry pose is where these particles are
@@ -307,7 +375,7 @@ class Amcl {
 
   AmclParams params_;
   LikelihoodField field_;
-  ParticleRng rng_;
+  BasicParticleRng<Engine> rng_;
   KldBins bins_;
   double resolution_;
   int width_;
@@ -322,7 +390,13 @@ class Amcl {
   bool force_ = false;
   double w_slow_ = 0.0, w_fast_ = 0.0;
   AmclUpdateStats stats_;
+  AmclStatus status_ = AmclStatus::kNotInitialized;
+  std::size_t rejected_ = 0;
   Pose2Estimate estimate_{0.0, Pose2{}, Eigen::Matrix3d::Zero()};
 };
+
+/// AMCL with the seeded std::mt19937_64 engine: the same particles for a
+/// seed with every standard library.
+using Amcl = BasicAmcl<std::mt19937_64>;
 
 }  // namespace travkit::localization

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "travkit/core/error.hpp"
-#include "travkit/mapping/occupancy_grid.hpp"
+#include "travkit/core/grid.hpp"
 
 namespace travkit::localization {
 
@@ -31,9 +31,9 @@ class DistanceTransform {
   template <class IsFeature>
   void compute(int width, int height, int cap_cells, IsFeature&& is_feature) {
     using travkit::detail::throw_error;
-    if (width <= 0 || height <= 0 || std::int64_t(width) * height > mapping::kMaxGridCells) {
+    if (width <= 0 || height <= 0 || std::int64_t(width) * height > kMaxGridCells) {
       throw_error("DistanceTransform: size ", width, " x ", height, " must be positive and at most ",
-                  mapping::kMaxGridCells, " cells");
+                  kMaxGridCells, " cells");
     }
     if (cap_cells < 1 || cap_cells > kMaxCapCells) {
       throw_error("DistanceTransform: cap_cells = ", cap_cells, " must be in [1, ", kMaxCapCells, "]");
@@ -71,11 +71,16 @@ class DistanceTransform {
     }
   }
 
-  /// Feature cells are the occupied cells of `grid` (state kOccupied).
-  /// \throw travkit::Error as compute above.
-  void compute(const mapping::OccupancyGrid& grid, int cap_cells) {
-    compute(grid.width(), grid.height(), cap_cells,
-            [&grid](int i, int j) { return grid.state(i, j) == mapping::CellState::kOccupied; });
+  /// Feature cells are the occupied cells of any grid meeting the Grid
+  /// concept of core/grid.hpp, by its own thresholds (travkit::grid_thresholds).
+  /// \throw travkit::Error as compute above, or for a grid that fails check_grid.
+  template <class Grid, class = std::enable_if_t<is_grid_v<Grid>>>
+  void compute(const Grid& grid, int cap_cells) {
+    check_grid(grid, "DistanceTransform");
+    const GridThresholds thresholds = grid_thresholds(grid);
+    compute(int(grid.width()), int(grid.height()), cap_cells, [&grid, &thresholds](int i, int j) {
+      return cell_state(grid, i, j, thresholds) == CellState::kOccupied;
+    });
   }
 
   [[nodiscard]] int width() const noexcept { return width_; }

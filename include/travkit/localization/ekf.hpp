@@ -21,7 +21,10 @@ enum class EkfStatus : std::uint8_t {
   kOk,                  ///< applied
   kRejectedNonFinite,   ///< NaN/inf in the input, the model's output or the result
   kRejectedTimeStep,    ///< dt negative or not finite
-  kRejectedSingular,    ///< innovation covariance S not positive definite
+  /// A matrix that must be a covariance is not: R with a negative variance or
+  /// not positive semi-definite, S = H P H^T + R not positive definite, Q
+  /// with a negative variance, or a new P with one (see predict / update).
+  kRejectedSingular,
   kRejectedGate,        ///< squared Mahalanobis distance above the gate (an outlier)
 };
 
@@ -47,6 +50,20 @@ struct has_normalize : std::false_type {};
 template <class Model, class Vector>
 struct has_normalize<Model, Vector, std::void_t<decltype(std::declval<const Model&>().normalize(std::declval<Vector&>()))>>
     : std::true_type {};
+/// True when the measurement noise R is a covariance as update() uses it:
+/// no negative variance, and its symmetric part (R + R^T) / 2 positive
+/// semi-definite (LDLT pivots >= 0 up to a relative 1e-12, so a singular R
+/// such as J J^T survives rounding). Precondition: R finite.
+template <class Matrix>
+[[nodiscard]] bool is_noise_covariance(const Matrix& R) {
+  if (!(R.diagonal().array() >= 0.0).all()) return false;
+  const Matrix symmetric = 0.5 * R + 0.5 * R.transpose();  // halves first: no overflow
+  const Eigen::LDLT<Matrix> ldlt(symmetric);
+  if (ldlt.info() != Eigen::Success) return false;
+  const auto d = ldlt.vectorD();
+  return d.minCoeff() >= -1e-12 * d.cwiseAbs().maxCoeff();
+}
+
 template <class Model, class Vector, class = void>
 struct has_residual : std::false_type {};
 template <class Model, class Vector>
@@ -102,8 +119,11 @@ class Ekf {
   [[nodiscard]] std::size_t rejected_updates() const noexcept { return rejected_updates_; }
 
   /// Propagates over dt [s] >= 0 with input u: x = f(x, u, dt),
-  /// P = F P F^T + Q, symmetrised. Refused (state untouched) for a bad dt or
-  /// when f, F, Q or the new P are not finite.
+  /// P = F P F^T + Q, symmetrised. Refused (state untouched) for a bad dt
+  /// (kRejectedTimeStep), when f, F, Q or the new P are not finite
+  /// (kRejectedNonFinite), or when Q or the new P has a negative variance
+  /// (kRejectedSingular: a model's Q is a covariance by contract, and a
+  /// negative variance in P would make every later step meaningless).
   template <class Model>
   EkfStatus predict(const Model& model, double dt, const typename Model::Input& u) {
     static_assert(Model::kStateDim == N, "Ekf::predict: the process model's kStateDim differs from the filter's N");
@@ -112,10 +132,12 @@ class Ekf {
     const Covariance F = model.J_f_x(x_, u, dt);
     const Covariance Q = model.Q(x_, u, dt);
     if (!x.allFinite() || !F.allFinite() || !Q.allFinite()) return reject_prediction(EkfStatus::kRejectedNonFinite);
+    if (!(Q.diagonal().array() >= 0.0).all()) return reject_prediction(EkfStatus::kRejectedSingular);
     if constexpr (detail::has_normalize<Model, State>::value) model.normalize(x);
     Covariance P = F * P_ * F.transpose() + Q;
     P = 0.5 * (P + P.transpose()).eval();
     if (!P.allFinite()) return reject_prediction(EkfStatus::kRejectedNonFinite);
+    if (!(P.diagonal().array() >= 0.0).all()) return reject_prediction(EkfStatus::kRejectedSingular);
     x_ = x;
     P_ = P;
     return EkfStatus::kOk;
@@ -128,7 +150,12 @@ class Ekf {
   /// K = P H^T S^-1 and the covariance update is Joseph's form
   /// P = (I - K H) P (I - K H)^T + K R K^T, symmetrised, which stays positive
   /// semi-definite under rounding. Refused (state untouched) when z, R, h, H or
-  /// the result are not finite, S is not positive definite, or d^2 > gate.
+  /// the result are not finite (kRejectedNonFinite); when R is not a
+  /// covariance (a negative variance, or (R + R^T) / 2 not positive
+  /// semi-definite: a "negative noise" would shrink P below zero), S is not
+  /// positive definite, or the new P has a negative variance (kRejectedSingular;
+  /// the last can happen by rounding when R has an exactly zero variance, so
+  /// give an exact sensor a tiny positive one); or when d^2 > gate (kRejectedGate).
   template <class Model>
   EkfUpdateResult<Model::kMeasurementDim> update(const Model& model,
                                                   const Eigen::Matrix<double, Model::kMeasurementDim, 1>& z,
@@ -142,6 +169,7 @@ class Ekf {
     const Eigen::Matrix<double, M, N> H = model.J_h_x(x_);
     if (!z.allFinite() || !R.allFinite() || !z_predicted.allFinite() || !H.allFinite())
       return reject_update(result, EkfStatus::kRejectedNonFinite);
+    if (!detail::is_noise_covariance(R)) return reject_update(result, EkfStatus::kRejectedSingular);
     if constexpr (detail::has_residual<Model, MeasurementVector>::value) {
       result.innovation = model.residual(z, z_predicted);
     } else {
@@ -168,6 +196,7 @@ class Ekf {
     P.noalias() -= APHt_minus_KR * K.transpose();
     P = 0.5 * (P + P.transpose()).eval();
     if (!x.allFinite() || !P.allFinite()) return reject_update(result, EkfStatus::kRejectedNonFinite);
+    if (!(P.diagonal().array() >= 0.0).all()) return reject_update(result, EkfStatus::kRejectedSingular);
     x_ = x;
     P_ = P;
     return result;

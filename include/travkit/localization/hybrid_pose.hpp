@@ -2,6 +2,7 @@
 // HybridPose (paper 002, Sec. 3, eq. 3-4): the AMCL-EKF 6-DOF pose, x, y, yaw
 // from a planar localiser and z, roll, pitch from an IMU EKF, aligned to a
 // cloud's timestamp by interpolation between buffered estimates.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -84,24 +85,27 @@ class HybridPose {
     return finite ? insert(attitude_, e) : BufferResult::kRejectedNonFinite;
   }
 
-  /// The planar estimate interpolated to `stamp` [s].
+  /// The planar estimate interpolated to `stamp` [s]. Every value handed
+  /// out is finite: an interpolated one lies between its two neighbours'
+  /// (angles wrapped to [-pi, pi)), however large they are, so estimates at
+  /// -1e308 and 1e308 m never overflow to inf.
   [[nodiscard]] std::optional<Pose2Estimate> planar_at(double stamp, LookupStatus* status = nullptr) const {
     return lookup(planar_, stamp, status, [](const Pose2Estimate& a, const Pose2Estimate& b, double t) {
-      return Pose2Estimate{a.stamp + t * (b.stamp - a.stamp),
-                           Pose2{a.pose.x + t * (b.pose.x - a.pose.x), a.pose.y + t * (b.pose.y - a.pose.y),
+      return Pose2Estimate{blend(a.stamp, b.stamp, t),
+                           Pose2{blend(a.pose.x, b.pose.x, t), blend(a.pose.y, b.pose.y, t),
                                  blend_angle(a.pose.yaw, b.pose.yaw, t)},
-                           (1.0 - t) * a.covariance + t * b.covariance};
+                           blend(a.covariance, b.covariance, t)};
     });
   }
-  /// The attitude/height estimate interpolated to `stamp` [s].
+  /// The attitude/height estimate interpolated to `stamp` [s], finite as planar_at's.
   [[nodiscard]] std::optional<AttitudeHeightEstimate> attitude_at(double stamp, LookupStatus* status = nullptr) const {
     return lookup(attitude_, stamp, status, [](const AttitudeHeightEstimate& a, const AttitudeHeightEstimate& b, double t) {
       AttitudeHeightEstimate e;
-      e.stamp = a.stamp + t * (b.stamp - a.stamp);
-      e.z = a.z + t * (b.z - a.z);
+      e.stamp = blend(a.stamp, b.stamp, t);
+      e.z = blend(a.z, b.z, t);
       e.roll = blend_angle(a.roll, b.roll, t);
       e.pitch = blend_angle(a.pitch, b.pitch, t);
-      e.covariance = (1.0 - t) * a.covariance + t * b.covariance;
+      e.covariance = blend(a.covariance, b.covariance, t);
       return e;
     });
   }
@@ -135,7 +139,23 @@ class HybridPose {
   }
 
  private:
-  static double blend_angle(double a, double b, double t) noexcept { return wrap_to_pi(a + t * angle_difference(b, a)); }
+  // (1 - t) a + t b for t in [0, 1], clamped to [min(a, b), max(a, b)]:
+  // a + t (b - a) would overflow for a = -1e308, b = 1e308, and the rounding
+  // of either form can step just past DBL_MAX when both are near it.
+  static double blend(double a, double b, double t) noexcept {
+    const double v = (1.0 - t) * a + t * b;
+    return std::clamp(v, std::min(a, b), std::max(a, b));
+  }
+  static Eigen::Matrix3d blend(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b, double t) noexcept {
+    Eigen::Matrix3d out;
+    for (int i = 0; i < 9; ++i) out(i) = blend(a(i), b(i), t);
+    return out;
+  }
+  // Both ends wrapped first: b - a of unwrapped angles can overflow too.
+  static double blend_angle(double a, double b, double t) noexcept {
+    const double wa = wrap_to_pi(a), wb = wrap_to_pi(b);
+    return wrap_to_pi(wa + t * angle_difference(wb, wa));
+  }
 
   template <class T>
   BufferResult insert(std::deque<T>& buffer, const T& e) const {

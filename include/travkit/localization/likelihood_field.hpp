@@ -14,7 +14,8 @@
 #include "travkit/core/laser_scan.hpp"
 #include "travkit/core/pose.hpp"
 #include "travkit/localization/distance_transform.hpp"
-#include "travkit/mapping/occupancy_grid.hpp"
+#include "travkit/core/grid.hpp"
+#include "travkit/core/range_reading.hpp"
 
 namespace travkit::localization {
 
@@ -72,13 +73,19 @@ struct BeamEndpoint {
 /// (independent beams, Table 6.3's product).
 class LikelihoodField {
  public:
-  /// \throw travkit::Error when params fail validate() or the cap is too
-  ///        many cells for DistanceTransform.
-  LikelihoodField(const mapping::OccupancyGrid& map, const LikelihoodFieldParams& params)
-      : params_(params), width_(map.width()), height_(map.height()), resolution_(map.resolution()),
-        T_grid_map_(map.origin().inverse()) {
+  /// From any grid meeting the Grid concept of core/grid.hpp (travkit's
+  /// OccupancyGrid, a RosGridView over a nav_msgs/OccupancyGrid, a user's
+  /// type); obstacles are its occupied cells by its own thresholds. The grid
+  /// is read once and not kept.
+  /// \throw travkit::Error when params fail validate(), the grid fails
+  ///        check_grid, or the cap is too many cells for DistanceTransform.
+  template <class Grid, class = std::enable_if_t<is_grid_v<Grid>>>
+  LikelihoodField(const Grid& map, const LikelihoodFieldParams& params)
+      : params_(params), width_(int(map.width())), height_(int(map.height())), resolution_(double(map.resolution())),
+        T_grid_map_(Pose2(map.origin()).inverse()) {
     params.validate();
-    const double cap_cells = std::ceil(params.max_distance_m / map.resolution());
+    check_grid(map, "LikelihoodField");
+    const double cap_cells = std::ceil(params.max_distance_m / resolution_);
     if (!(cap_cells <= double(DistanceTransform::kMaxCapCells))) {
       travkit::detail::throw_error("LikelihoodFieldParams.max_distance_m = ", params.max_distance_m,
                                    " m is more than ", DistanceTransform::kMaxCapCells, " cells");
@@ -112,8 +119,9 @@ class LikelihoodField {
   /// Fills `out` with the end points of the selected beams of `scan`, taken
   /// by the sensor at T_base_sensor on the robot: max_beams beams spread
   /// evenly (beam round(k (n - 1) / (m - 1))), of which those that are not
-  /// hits are skipped: NaN, below range_min, +inf, or at or beyond
-  /// min(max_range_m, range_max). Allocates only when `out` has room for
+  /// hits by core/range_reading.hpp, with range_max taken as
+  /// min(max_range_m, range_max), are skipped. The scan's header is the
+  /// caller's to check (Amcl::update does). Allocates only when `out` has room for
   /// fewer than the selected beams: it is grown to hold all of them, hits or
   /// not, so after one scan no later scan of that size allocates, however
   /// many more of its beams hit.
@@ -132,7 +140,7 @@ class LikelihoodField {
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t b = m == 1 ? 0 : (k * (n - 1) * 2 + (m - 1)) / (2 * (m - 1));  // round(k (n-1) / (m-1))
       const double r = double(scan.ranges[b]);
-      if (!(std::isfinite(r) && r >= double(scan.range_min) && r < max_range)) continue;
+      if (!is_hit(r, double(scan.range_min), max_range)) continue;
       const double a = double(scan.angle_min) + double(b) * double(scan.angle_increment);
       const Eigen::Vector2d p = T_base_sensor.transform(Eigen::Vector2d(r * std::cos(a), r * std::sin(a)));
       out.push_back({p.x() * inv_res, p.y() * inv_res});

@@ -46,7 +46,8 @@ class DifferentialMotion {
   }
 
   /// `pose` moved by one noisy draw of the increment.
-  [[nodiscard]] Pose2 sample(const Pose2& pose, ParticleRng& rng) const noexcept {
+  template <class Rng>
+  [[nodiscard]] Pose2 sample(const Pose2& pose, Rng& rng) const noexcept {
     const double rot1 = rot1_ - rng.normal(sigma_rot1_);
     const double trans = trans_ - rng.normal(sigma_trans_);
     const double rot2 = rot2_ - rng.normal(sigma_rot2_);

@@ -37,7 +37,8 @@ class OmniMotion {
   }
 
   /// `pose` moved by one noisy draw of the increment, in its own frame.
-  [[nodiscard]] Pose2 sample(const Pose2& pose, ParticleRng& rng) const noexcept {
+  template <class Rng>
+  [[nodiscard]] Pose2 sample(const Pose2& pose, Rng& rng) const noexcept {
     const double forward = forward_ + rng.normal(sigma_trans_);
     const double left = left_ + rng.normal(sigma_trans_);
     const double rot = rot_ + rng.normal(sigma_rot_);

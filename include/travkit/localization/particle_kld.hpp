@@ -52,7 +52,13 @@ class KldBins {
   /// Adds the bin of `pose`; returns true when the bin is new. Precondition:
   /// fewer than half the capacity of distinct bins since clear().
   bool add(const Pose2& pose) noexcept {
-    const auto cell = [](double v) { return std::uint64_t(std::int64_t(std::floor(v)) & 0x1FFFFF); };
+    // Clamped before the cast, so a pose far off any map (or NaN, sent to
+    // the lowest cell) still lands in a bin instead of overflowing int64.
+    const auto cell = [](double v) {
+      const double f = std::floor(v);
+      const double clamped = f >= 4.0e18 ? 4.0e18 : f >= -4.0e18 ? f : -4.0e18;
+      return std::uint64_t(std::int64_t(clamped) & 0x1FFFFF);
+    };
     const std::uint64_t key =
         (cell(pose.x * inv_xy_) << 42) | (cell(pose.y * inv_xy_) << 21) | cell(wrap_to_two_pi(pose.yaw) * inv_yaw_);
     std::size_t slot = std::size_t((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;

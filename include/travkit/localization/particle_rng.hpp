@@ -3,17 +3,23 @@
 // and normals (core/seeded_random.hpp), so a seed gives the same particles
 // with every standard library.
 #include <cstdint>
+#include <random>
+#include <utility>
 
 #include "travkit/core/seeded_random.hpp"
 
 namespace travkit::localization {
 
-/// Uniform and Gaussian draws from one explicitly seeded SeededRandom.
+/// Uniform and Gaussian draws for the particle filter from one engine
+/// (BasicSeededRandom: by default a seeded std::mt19937_64; any full-word
+/// UniformRandomBitGenerator can be injected).
 /// std::*_distribution is avoided on purpose: its algorithms differ between
 /// standard libraries, and a seeded test must mean the same run everywhere.
-class ParticleRng {
+template <class Engine>
+class BasicParticleRng {
  public:
-  explicit ParticleRng(std::uint64_t seed) noexcept : random_(seed) {}
+  explicit BasicParticleRng(std::uint64_t seed) noexcept : random_(seed) {}
+  explicit BasicParticleRng(Engine engine) noexcept : random_(std::move(engine)) {}
 
   /// Restarts the draws as if constructed with `seed`.
   void reseed(std::uint64_t seed) noexcept { random_.reseed(seed); }
@@ -34,7 +40,9 @@ class ParticleRng {
   [[nodiscard]] double normal(double sigma) noexcept { return sigma > 0.0 ? sigma * normal() : 0.0; }
 
  private:
-  SeededRandom random_;
+  BasicSeededRandom<Engine> random_;
 };
+
+using ParticleRng = BasicParticleRng<std::mt19937_64>;
 
 }  // namespace travkit::localization

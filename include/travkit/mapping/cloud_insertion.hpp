@@ -23,7 +23,7 @@ namespace travkit::mapping {
 struct CloudBandParams {
   float z_min_m = 0.05f;        ///< [m] ground clearance: lower points (floor, cables) are not obstacles
   float z_max_m = 0.40f;        ///< [m] robot height h_r: higher points cannot touch it
-  float range_max_m = 30.0f;    ///< [m] horizontal distance from the sensor: farther points are dropped
+  float range_max_m = 30.0f;    ///< [m] horizontal distance from the sensor: points at or beyond it are dropped
   bool clear_free_space = true;  ///< trace free cells from the sensor to every obstacle cell
 
   /// \throw travkit::Error naming the field unless the band is finite with
@@ -52,7 +52,8 @@ struct CloudInsertionStats {
 ///
 /// Per frame, every point is moved into the map frame (T_map_sensor, any
 /// roll and pitch) and kept when z_min_m <= z <= z_max_m and its horizontal
-/// distance to the sensor is <= range_max_m. Each distinct cell holding a
+/// distance to the sensor is < range_max_m (the half-open range of
+/// core/range_reading.hpp, as every block reads ranges). Each distinct cell holding a
 /// kept point gets ONE hit per frame, however many points fall into it, and
 /// with clear_free_space each distinct cell crossed by the 2D rays from the
 /// sensor's cell to those cells gets ONE miss, unless it is an obstacle cell
@@ -91,7 +92,7 @@ class CloudBandInserter {
       const Eigen::Vector3f p = R * Eigen::Vector3f(x, y, z) + t;
       const float dx = p.x() - t.x(), dy = p.y() - t.y();
       // Written so NaN fails every test and lands in the ignored count.
-      const bool keep = p.z() >= params_.z_min_m && p.z() <= params_.z_max_m && dx * dx + dy * dy <= range2;
+      const bool keep = p.z() >= params_.z_min_m && p.z() <= params_.z_max_m && dx * dx + dy * dy < range2;
       if (!keep) {
         ++stats.points_ignored;
         return;

@@ -189,8 +189,13 @@ inline Pose2 yaml_origin(std::string_view value) {
 /// Writes yaml_path and, beside it, the same name with .pgm: 254 free,
 /// 0 occupied, 205 unknown, thresholds 0.65 / 0.196, as map_saver does
 /// (205 gives p = 0.19608, just above free_thresh, so it reads back unknown).
-/// \throw travkit::Error when a file cannot be written.
-inline void write_map(const OccupancyGrid& grid, const std::string& yaml_path) {
+/// Any grid meeting the Grid concept of core/grid.hpp, its cells read by its
+/// own thresholds (travkit::grid_thresholds).
+/// \throw travkit::Error when a file cannot be written or the grid fails check_grid.
+template <class Grid>
+void write_map(const Grid& grid, const std::string& yaml_path) {
+  check_grid(grid, "write_map");
+  const GridThresholds thresholds = grid_thresholds(grid);
   std::filesystem::path pgm_path(yaml_path);
   pgm_path.replace_extension(".pgm");
   io::GrayImage image;
@@ -200,7 +205,7 @@ inline void write_map(const OccupancyGrid& grid, const std::string& yaml_path) {
   image.pixels.resize(std::size_t(image.width) * image.height);
   for (int j = 0; j < grid.height(); ++j) {
     for (int i = 0; i < grid.width(); ++i) {
-      const CellState s = grid.state(i, j);
+      const CellState s = cell_state(grid, i, j, thresholds);
       const std::uint16_t v = s == CellState::kFree ? 254 : s == CellState::kOccupied ? 0 : 205;
       image.pixels[std::size_t(grid.height() - 1 - j) * image.width + std::size_t(i)] = v;
     }
@@ -209,7 +214,7 @@ inline void write_map(const OccupancyGrid& grid, const std::string& yaml_path) {
   std::ofstream yaml(yaml_path);
   if (!yaml) travkit::detail::throw_error("write_map: cannot create '", yaml_path, "'");
   yaml.precision(std::numeric_limits<double>::max_digits10);
-  const Pose2& o = grid.origin();
+  const Pose2 o(grid.origin());
   yaml << "image: " << pgm_path.filename().string() << "\nresolution: " << grid.resolution() << "\norigin: ["
        << o.x << ", " << o.y << ", " << o.yaw << "]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   if (!yaml) travkit::detail::throw_error("write_map: writing '", yaml_path, "' failed");

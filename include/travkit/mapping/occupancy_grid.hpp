@@ -5,19 +5,21 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "travkit/core/error.hpp"
+#include "travkit/core/grid.hpp"
 #include "travkit/core/pose.hpp"
 #include "travkit/viz/image.hpp"
 
 namespace travkit::mapping {
 
-/// Caps width * height so a bad size cannot allocate more than ~320 MiB.
-inline constexpr std::int64_t kMaxGridCells = std::int64_t(1) << 26;
+using travkit::CellState;
+using travkit::kMaxGridCells;
 
 /// log(p / (1 - p)); precondition 0 < p < 1.
 [[nodiscard]] inline float log_odds(float p) noexcept { return std::log(p / (1.0f - p)); }
@@ -65,8 +67,6 @@ struct LogOddsParams {
   }
 };
 
-enum class CellState : std::uint8_t { kUnknown, kFree, kOccupied };
-
 /// How to_ros_values writes observed cells.
 enum class RosValues { kTrinary, kPercent };
 
@@ -76,6 +76,7 @@ enum class RosValues { kTrinary, kPercent };
 /// map_server. Bounds are fixed: updates outside are ignored and counted.
 /// A cell stores log-odds (0 = prior 0.5) and an observed flag, so a cell
 /// never updated is unknown even if updates would bring it back to 0.
+/// It meets the Grid concept of core/grid.hpp, so every map reader takes it.
 class OccupancyGrid {
  public:
   /// \throw travkit::Error for a non-positive or too large size, a resolution
@@ -152,6 +153,14 @@ class OccupancyGrid {
   [[nodiscard]] float probability(int i, int j) const noexcept {
     return probability_from_log_odds(log_odds_at(i, j));
   }
+  /// The Grid concept's P(occupied): NaN for a cell never observed.
+  [[nodiscard]] float occupancy(int i, int j) const noexcept {
+    return observed(i, j) ? probability(i, j) : std::numeric_limits<float>::quiet_NaN();
+  }
+  /// The thresholds state() applies (read by travkit::grid_thresholds).
+  [[nodiscard]] float free_threshold() const noexcept { return params_.free_threshold; }
+  [[nodiscard]] float occupied_threshold() const noexcept { return params_.occupied_threshold; }
+
   /// Unknown when never observed or between the thresholds.
   [[nodiscard]] CellState state(int i, int j) const noexcept {
     if (!observed(i, j)) return CellState::kUnknown;

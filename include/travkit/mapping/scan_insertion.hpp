@@ -90,7 +90,7 @@ struct InsertionParams {
 struct InsertionStats {
   std::size_t beams_hit = 0;       ///< beams that ended on an obstacle
   std::size_t beams_cleared = 0;   ///< no-return beams that only cleared
-  std::size_t beams_ignored = 0;   ///< NaN, -inf or below range_min
+  std::size_t beams_ignored = 0;   ///< too close or invalid: below range_min, -inf, NaN, negative
   std::size_t beams_outside = 0;   ///< used beams whose ray left the grid (stopped at the border)
   std::size_t cells_updated = 0;   ///< update_hit + update_miss calls applied
 };
@@ -123,16 +123,23 @@ namespace detail {
 }  // namespace detail
 
 /// Inserts one scan taken at T_map_sensor (sensor pose in the grid's world
-/// frame). Beam k points at angle_min + k * angle_increment. A hit
-/// (finite, range_min <= r < range_max) marks free every cell from the
-/// sensor's to the one before the end cell and marks the end cell occupied.
-/// r >= range_max or +inf is a no-return beam (drivers report range_max for
-/// "no echo"); NaN, -inf and r < range_min are ignored. Rays leaving the grid
-/// stop at its border; a hit outside is not marked. Allocates nothing.
-/// \throw travkit::Error when params are invalid.
+/// frame). Beam k points at angle_min + k * angle_increment. Each range is
+/// read by the one rule of core/range_reading.hpp: a hit (range_min <= r <
+/// range_max) marks free every cell from the sensor's to the one before the
+/// end cell and marks the end cell occupied; a no-return beam (r >=
+/// range_max, +inf) only clears, out to min(no_return_clear_m, range_max);
+/// too-close and invalid readings (r < range_min, -inf, NaN, negative) are
+/// ignored and counted. Rays leaving the grid stop at its border; a hit
+/// outside is not marked. Any finite range is safe, however large (a 1e12 m
+/// beam with range_max = inf clears to the border), and so is any finite
+/// pose, however far from the grid. Allocates nothing.
+/// \throw travkit::Error when params are invalid, the scan's header fails
+///        LaserScan::check_header, or T_map_sensor is not finite.
 inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, const Pose2& T_map_sensor,
                                   const InsertionParams& params = {}) {
   params.validate();
+  scan.check_header("insert_scan");
+  if (!is_finite(T_map_sensor)) travkit::detail::throw_error("insert_scan: T_map_sensor must be finite");
   InsertionStats stats;
   const Eigen::Vector2d sensor = grid.world_to_grid(T_map_sensor.x, T_map_sensor.y);
   const double w = grid.width(), h = grid.height();
@@ -141,9 +148,9 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
   const double blind2 = blind_cells * blind_cells;
   for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
     const float r = scan.ranges[k];
-    const bool no_return = r == std::numeric_limits<float>::infinity() || (std::isfinite(r) && r >= scan.range_max);
-    const bool hit = !no_return && std::isfinite(r) && r >= scan.range_min;
-    if (!hit && !no_return) {
+    const RangeReading reading = scan.reading(r);
+    const bool hit = reading == RangeReading::kHit;
+    if (!hit && reading != RangeReading::kNoReturn) {
       ++stats.beams_ignored;
       continue;
     }
@@ -159,7 +166,7 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
                                                    T_map_sensor.y + length * std::sin(angle));
     const Eigen::Vector2d d = end - sensor;
     double t0 = 0.0, t1 = 1.0;
-    if (!detail::clip_segment(sensor, d, w, h, t0, t1)) {
+    if (!(d.allFinite() && detail::clip_segment(sensor, d, w, h, t0, t1))) {
       ++stats.beams_outside;
       continue;
     }
@@ -167,8 +174,20 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
     if (clipped) ++stats.beams_outside;
     const Eigen::Vector2d a = t0 > 0.0 ? Eigen::Vector2d(sensor + t0 * d) : sensor;
     const Eigen::Vector2d b = t1 < 1.0 ? Eigen::Vector2d(sensor + t1 * d) : end;
-    const int end_i = static_cast<int>(std::floor(end.x()));
-    const int end_j = static_cast<int>(std::floor(end.y()));
+    // Clipped end points lie on the grid's border up to rounding; with far
+    // poses or huge ranges that rounding is large, and an end point far off
+    // the grid would overflow the int cell indices, so such a beam is dropped.
+    const auto near_grid = [w, h](const Eigen::Vector2d& p) {
+      return p.x() >= -2.0 && p.y() >= -2.0 && p.x() <= w + 2.0 && p.y() <= h + 2.0;
+    };
+    if (!(near_grid(a) && near_grid(b))) {
+      if (!clipped) ++stats.beams_outside;
+      continue;
+    }
+    // The end cell exists only when the beam ends inside the grid's box.
+    const bool end_inside = t1 >= 1.0;
+    const int end_i = end_inside ? static_cast<int>(std::floor(end.x())) : -1;
+    const int end_j = end_inside ? static_cast<int>(std::floor(end.y())) : -1;
     // A clipped ray starts on the border it enters by: at x = w or y = h
     // that point's cell is just outside, and rounding (FMA on aarch64) can
     // put an entry at x = 0 a hair outside too. Outside cells before the
@@ -177,7 +196,7 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
     traverse_cells(a, b, [&](int i, int j) {
       if (!grid.contains(i, j)) return !entered;
       entered = true;
-      const bool is_end = i == end_i && j == end_j;
+      const bool is_end = end_inside && i == end_i && j == end_j;
       if (is_end && hit) {
         grid.update_hit(i, j);
       } else {
@@ -228,17 +247,21 @@ inline std::size_t clear_footprint(OccupancyGrid& grid, double x, double y, doub
 /// 0.5 m, where a VLP-16's lowest ring passes over the hole, and ordinary
 /// insertion would clear it again. A depth of a few decimetres covers the
 /// stretch between PFF's wall (the last floor return) and the true edge.
-/// Returns the number of cell updates. \throw travkit::Error unless depth_m is finite and >= 0.
+/// Returns the number of cell updates. Hits are read by core/range_reading.hpp.
+/// \throw travkit::Error unless depth_m is finite and >= 0, the scan's header
+///        passes LaserScan::check_header and T_map_sensor is finite.
 template <class Keep>
 std::size_t mark_hits(OccupancyGrid& grid, const LaserScan& scan, const Pose2& T_map_sensor, Keep&& keep,
                       double depth_m = 0.0) {
   if (!(std::isfinite(depth_m) && depth_m >= 0.0)) {
     travkit::detail::throw_error("mark_hits: depth_m = ", depth_m, " m must be finite and >= 0");
   }
+  scan.check_header("mark_hits");
+  if (!is_finite(T_map_sensor)) travkit::detail::throw_error("mark_hits: T_map_sensor must be finite");
   std::size_t marked = 0;
   for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
     const float r = scan.ranges[k];
-    if (!(std::isfinite(r) && r >= scan.range_min && r < scan.range_max) || !keep(k)) continue;
+    if (!scan.is_hit(r) || !keep(k)) continue;
     const double angle = double(scan.angle(k)) + T_map_sensor.yaw;
     const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
     const Eigen::Vector2d origin(T_map_sensor.x, T_map_sensor.y);

@@ -102,32 +102,39 @@ struct TraversableResult {
 ///   robot_cell_free false; this is a normal answer, not an error.
 class TraversableAreaSolver {
  public:
+  /// \param grid any grid meeting the Grid concept of core/grid.hpp, read
+  ///        by its own thresholds (travkit::grid_thresholds).
   /// \param robot_xy [m] robot position in the grid's world frame.
   /// \param robot_radius_m [m] robot radius, finite and >= 0; 0 skips inflation.
-  /// \throw travkit::Error naming robot_radius_m when it is negative or not finite.
-  TraversableResult solve(const OccupancyGrid& grid, const Eigen::Vector2d& robot_xy, double robot_radius_m) {
+  /// \throw travkit::Error naming robot_radius_m when it is negative or not
+  ///        finite, or when the grid fails check_grid.
+  template <class Grid>
+  TraversableResult solve(const Grid& grid, const Eigen::Vector2d& robot_xy, double robot_radius_m) {
     if (!(std::isfinite(robot_radius_m) && robot_radius_m >= 0.0)) {
       travkit::detail::throw_error("traversable_area: robot_radius_m = ", robot_radius_m,
                                    " m must be finite and >= 0");
     }
-    const int w = grid.width(), h = grid.height();
+    check_grid(grid, "traversable_area");
+    const GridThresholds thresholds = grid_thresholds(grid);
+    const auto state = [&grid, &thresholds](int i, int j) { return cell_state(grid, i, j, thresholds); };
+    const int w = int(grid.width()), h = int(grid.height());
     const std::size_t n = std::size_t(w) * std::size_t(h);
     TraversableResult result;
     queue_.clear();
-    const std::optional<Eigen::Vector2i> robot = grid.world_to_cell(robot_xy.x(), robot_xy.y());
-    if (!robot || grid.state(robot->x(), robot->y()) != CellState::kFree) return result;
+    const std::optional<Eigen::Vector2i> robot = world_to_cell(grid, robot_xy.x(), robot_xy.y());
+    if (!robot || state(robot->x(), robot->y()) != CellState::kFree) return result;
 
     // 1 = traversable and not yet reached, 0 = blocked, unknown, occupied or already reached.
     open_.assign(n, 0);
     for (int j = 0; j < h; ++j) {
       for (int i = 0; i < w; ++i) {
-        if (grid.state(i, j) == CellState::kFree) open_[index(i, j, w)] = 1;
+        if (state(i, j) == CellState::kFree) open_[index(i, j, w)] = 1;
       }
     }
     if (robot_radius_m > 0.0) {
       inflation_.apply(
-          w, h, robot_radius_m / grid.resolution(),
-          [&](int i, int j) { return grid.state(i, j) == CellState::kOccupied; },
+          w, h, robot_radius_m / double(grid.resolution()),
+          [&](int i, int j) { return state(i, j) == CellState::kOccupied; },
           [&](int i, int j) { open_[index(i, j, w)] = 0; });
     }
     const std::size_t start = index(robot->x(), robot->y(), w);
@@ -146,7 +153,7 @@ class TraversableAreaSolver {
       const int ni[4] = {i + 1, i - 1, i, i};
       const int nj[4] = {j, j, j + 1, j - 1};
       for (int k = 0; k < 4; ++k) {
-        if (!grid.contains(ni[k], nj[k])) continue;
+        if (ni[k] < 0 || nj[k] < 0 || ni[k] >= w || nj[k] >= h) continue;
         const std::size_t nc = index(ni[k], nj[k], w);
         if (open_[nc] == 0) continue;
         open_[nc] = 0;
@@ -154,7 +161,7 @@ class TraversableAreaSolver {
       }
     }
     result.cells = queue_.size();
-    result.area_m2 = double(result.cells) * grid.resolution() * grid.resolution();
+    result.area_m2 = double(result.cells) * double(grid.resolution()) * double(grid.resolution());
     return result;
   }
 
@@ -176,8 +183,9 @@ class TraversableAreaSolver {
 
 /// Convenience wrapper: one query with fresh buffers (allocates). Use a
 /// TraversableAreaSolver for repeated queries. Same rules and errors.
-[[nodiscard]] inline TraversableResult traversable_area(const OccupancyGrid& grid, const Eigen::Vector2d& robot_xy,
-                                                        double robot_radius_m) {
+template <class Grid>
+[[nodiscard]] TraversableResult traversable_area(const Grid& grid, const Eigen::Vector2d& robot_xy,
+                                                 double robot_radius_m) {
   TraversableAreaSolver solver;
   return solver.solve(grid, robot_xy, robot_radius_m);
 }

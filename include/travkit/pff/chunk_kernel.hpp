@@ -71,7 +71,7 @@ struct ChunkKernel {
       const std::int32_t obstacle = mask(std::isgreaterequal(pz, min_obstacle)) & mask(std::islessequal(pz, robot_height));
       const std::int32_t floor = mask(std::isgreaterequal(pz, floor_low)) & mask(std::islessequal(pz, floor_high));
       const std::int32_t hole = mask(std::isless(pz, floor_low));
-      const std::int32_t in_range = mask(std::isgreaterequal(dist2, range_min2)) & mask(std::islessequal(dist2, range_max2));
+      const std::int32_t in_range = mask(std::isgreaterequal(dist2, range_min2)) & mask(std::isless(dist2, range_max2));
       const std::int32_t finite = mask(std::islessequal(std::fabs(x[i]), fmax)) & mask(std::islessequal(std::fabs(y[i]), fmax)) &
                                        mask(std::islessequal(std::fabs(z[i]), fmax));
       std::int32_t c = choose(floor, floor_code, 2);  // 2: the clearance band or above h_r

@@ -73,7 +73,7 @@ class DepthImageFilter {
   /// Per beam, the row-major pixel index that gave its range, or
   /// BinAccumulator::kNoPoint / kVirtualWall.
   [[nodiscard]] const std::vector<std::uint32_t>& winners() const noexcept { return accumulator_.winners(); }
-  [[nodiscard]] Pose3f T_base_scan() const noexcept { return PointTransform::scan_origin_in_base(params_.T_base_sensor); }
+  [[nodiscard]] Pose3d T_base_scan() const noexcept { return PointTransform::scan_origin_in_base(params_.T_base_sensor); }
   [[nodiscard]] const PffParams& params() const noexcept { return params_; }
 
  private:
@@ -189,7 +189,7 @@ class DepthImageFilter {
         const std::int32_t valid =
             mask(std::isgreater(d, 0.0f)) & mask(std::isgreaterequal(d, depth_min)) & mask(std::islessequal(d, depth_max));
         const std::int32_t in_range =
-            mask(std::isgreaterequal(dist2, range_min2)) & mask(std::islessequal(dist2, range_max2));
+            mask(std::isgreaterequal(dist2, range_min2)) & mask(std::isless(dist2, range_max2));
         const std::int32_t obstacle =
             mask(std::isgreaterequal(height, min_obstacle)) & mask(std::islessequal(height, robot_height));
         const std::int32_t floor = mask(std::isgreaterequal(height, floor_low)) & mask(std::islessequal(height, floor_high));

@@ -74,7 +74,7 @@ class Filter {
   /// BinAccumulator::kNoPoint / kVirtualWall.
   [[nodiscard]] const std::vector<std::uint32_t>& winners() const noexcept { return accumulator_.winners(); }
   /// The scan frame in the base frame: the sensor's footprint on the floor.
-  [[nodiscard]] Pose3f T_base_scan() const noexcept { return PointTransform::scan_origin_in_base(params_.T_base_sensor); }
+  [[nodiscard]] Pose3d T_base_scan() const noexcept { return PointTransform::scan_origin_in_base(params_.T_base_sensor); }
   /// The transform used by the last frame (sensor -> scan frame, levelled if asked).
   [[nodiscard]] const PointTransform& transform() const noexcept { return transform_; }
 
@@ -89,7 +89,7 @@ class Filter {
   [[nodiscard]] Classified classify(float x, float y, float z) const noexcept {
     const Eigen::Vector3f p = transform_.apply(x, y, z);
     const float d2 = p.x() * p.x() + p.y() * p.y();
-    const bool in_range = d2 >= range_min_d2() && d2 <= range_max_d2();
+    const bool in_range = d2 >= range_min_d2() && d2 < range_max_d2();
     // Invalid means a non-finite input coordinate, as process() counts it: a
     // finite point whose transform overflows is far (out of range), not invalid.
     const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);

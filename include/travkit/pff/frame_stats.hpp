@@ -8,7 +8,7 @@ namespace travkit::pff {
 /// which computes the angle) field of view.
 enum class PointCode : std::uint8_t {
   kInvalid = 0,   ///< non-finite coordinate
-  kRange = 1,     ///< horizontal distance outside [range_min, range_max] (also finite points whose distance overflows)
+  kRange = 1,     ///< horizontal distance outside [range_min, range_max) (also finite points whose distance overflows)
   kHeight = 2,    ///< above h_r or in the ground-clearance band
   kFov = 3,       ///< outside [-theta/2, theta/2]
   kFloorOnly = 4, ///< floor, counted but not needed (holes off)
@@ -25,7 +25,7 @@ inline constexpr int kPointCodes = 8;
 struct FrameStats {
   std::uint64_t input_points = 0;
   std::uint64_t dropped_invalid = 0;  ///< NaN or inf coordinate; in a depth image, a depth that is 0, NaN or outside the intrinsics' range
-  std::uint64_t dropped_range = 0;    ///< horizontal distance outside [range_min_m, range_max_m]
+  std::uint64_t dropped_range = 0;    ///< horizontal distance outside [range_min_m, range_max_m)
   std::uint64_t dropped_height = 0;   ///< above h_r, or in the ground-clearance band
   std::uint64_t dropped_fov = 0;      ///< angle outside [-theta/2, theta/2]
   std::uint64_t floor_points = 0;     ///< in the floor band

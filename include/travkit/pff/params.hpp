@@ -32,7 +32,7 @@ enum class StairWallPolicy {
 struct PffParams {
   // Vertical filter (Fig. 3a).
   float robot_height_m = 0.40f;          ///< h_r [m]: points above it cannot touch the robot
-  Pose3f T_base_sensor = make_pose(0.0f, 0.0f, 0.40f);  ///< sensor pose; its z is the paper's h_f [m]
+  Pose3d T_base_sensor = make_pose(0.0, 0.0, 0.40);  ///< sensor pose; its z is the paper's h_f [m]
   float floor_tolerance_m = 0.03f;       ///< [m] points with -hole_depth_m <= z <= this are floor
   float min_obstacle_height_m = 0.05f;   ///< [m] ground clearance: lower points are not obstacles
   float hole_depth_m = 0.08f;            ///< [m] points deeper than this below the floor are holes
@@ -41,7 +41,7 @@ struct PffParams {
   float fov_deg = 360.0f;                ///< theta [deg] in (0, 360], centred on +x of the base
   float resolution_deg = 0.4f;           ///< R [deg] width of one angle bin, > 0
   float range_min_m = 0.05f;             ///< [m] horizontal distance, >= kMinRangeM: nearer points are dropped
-  float range_max_m = 30.0f;             ///< [m] horizontal distance: farther points are dropped
+  float range_max_m = 30.0f;             ///< [m] horizontal distance: points at or beyond it are dropped (core/range_reading.hpp)
 
   // Stairs and holes (Fig. 4).
   bool detect_holes = true;              ///< false skips the virtual-wall stage entirely
@@ -63,11 +63,11 @@ struct PffParams {
   /// `height_m` above the floor, the paper's h_f.
   static PffParams with_sensor_height(float height_m) {
     PffParams p;
-    p.T_base_sensor = make_pose(0.0f, 0.0f, height_m);
+    p.T_base_sensor = make_pose(0.0, 0.0, double(height_m));
     return p;
   }
 
-  [[nodiscard]] float sensor_height_m() const noexcept { return T_base_sensor.translation().z(); }
+  [[nodiscard]] float sensor_height_m() const noexcept { return static_cast<float>(T_base_sensor.translation().z()); }
 
   /// \throw travkit::Error naming the first field out of its range.
   void validate() const {
@@ -77,7 +77,7 @@ struct PffParams {
       throw_error("PffParams: robot_height_m = ", robot_height_m, " must be finite and > 0");
     if (!T_base_sensor.matrix().allFinite())
       throw_error("PffParams: T_base_sensor has a non-finite entry");
-    if (!T_base_sensor.linear().isUnitary(1e-3f))
+    if (!T_base_sensor.linear().isUnitary(1e-3))
       throw_error("PffParams: T_base_sensor's rotation is not orthonormal");
     if (!(floor_tolerance_m >= 0.0f) || !finite(floor_tolerance_m))
       throw_error("PffParams: floor_tolerance_m = ", floor_tolerance_m, " must be finite and >= 0");
@@ -106,8 +106,9 @@ struct PffParams {
     if (detect_holes && min_hole_points == 0)
       throw_error("PffParams: min_hole_points = 0 must be >= 1");
     if (wall_policy == StairWallPolicy::kFixedDistance &&
-        !(fixed_wall_distance_m >= range_min_m && fixed_wall_distance_m <= range_max_m))
-      throw_error("PffParams: fixed_wall_distance_m = ", fixed_wall_distance_m, " must be in [range_min_m, range_max_m]");
+        !(fixed_wall_distance_m >= range_min_m && fixed_wall_distance_m < range_max_m))
+      throw_error("PffParams: fixed_wall_distance_m = ", fixed_wall_distance_m,
+                  " must be in [range_min_m, range_max_m): a wall at range_max would read as no return");
   }
 
   /// Result of validate_against_sensor.

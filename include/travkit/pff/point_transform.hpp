@@ -17,10 +17,12 @@ namespace travkit::pff {
 /// on the robot.
 class PointTransform {
  public:
-  static PointTransform from(const Pose3f& T_base_sensor) noexcept {
+  /// The pose arrives in double, as every pose in travkit's API; the
+  /// per-point work runs in float, so it is converted here, once.
+  static PointTransform from(const Pose3d& T_base_sensor) noexcept {
     PointTransform t;
-    t.rotation_ = T_base_sensor.linear();
-    t.translation_ = Eigen::Vector3f(0.0f, 0.0f, T_base_sensor.translation().z());
+    t.rotation_ = T_base_sensor.linear().cast<float>();
+    t.translation_ = Eigen::Vector3f(0.0f, 0.0f, static_cast<float>(T_base_sensor.translation().z()));
     return t;
   }
 
@@ -35,13 +37,13 @@ class PointTransform {
   /// Position comes from the mount.
   /// \throw travkit::Error for a zero or non-finite gravity vector, or one
   /// along the sensor's forward axis (tilted 90 degrees: no heading left).
-  static PointTransform levelled(const Pose3f& T_base_sensor, const Eigen::Vector3f& gravity_in_sensor) {
+  static PointTransform levelled(const Pose3d& T_base_sensor, const Eigen::Vector3f& gravity_in_sensor) {
     if (!gravity_in_sensor.allFinite() || !(gravity_in_sensor.squaredNorm() > 0.0f)) {
       detail::throw_error("PointTransform::levelled: gravity = (", gravity_in_sensor.x(), ", ", gravity_in_sensor.y(),
                           ", ", gravity_in_sensor.z(), ") must be finite and non-zero");
     }
     const Eigen::Vector3f up = gravity_in_sensor.normalized();
-    const Eigen::Vector3f forward = T_base_sensor.linear().transpose() * Eigen::Vector3f::UnitX();
+    const Eigen::Vector3f forward = T_base_sensor.linear().cast<float>().transpose() * Eigen::Vector3f::UnitX();
     const Eigen::Vector3f level_forward = forward - forward.dot(up) * up;
     if (!(level_forward.squaredNorm() > 1e-8f)) {
       detail::throw_error("PointTransform::levelled: gravity is along the sensor's forward axis (tilted 90 deg)");
@@ -54,9 +56,9 @@ class PointTransform {
   }
 
   /// T_base_scan: the scan frame's origin in the base frame.
-  [[nodiscard]] static Pose3f scan_origin_in_base(const Pose3f& T_base_sensor) noexcept {
-    Pose3f T = Pose3f::Identity();
-    T.translation() = Eigen::Vector3f(T_base_sensor.translation().x(), T_base_sensor.translation().y(), 0.0f);
+  [[nodiscard]] static Pose3d scan_origin_in_base(const Pose3d& T_base_sensor) noexcept {
+    Pose3d T = Pose3d::Identity();
+    T.translation() = Eigen::Vector3d(T_base_sensor.translation().x(), T_base_sensor.translation().y(), 0.0);
     return T;
   }
 

@@ -39,9 +39,12 @@ inline std::uint32_t write_laser_scan(const AngleBins& bins, const BinAccumulato
   const float empty = no_return_range(params.no_return, params.range_max_m);
   std::uint32_t filled = 0;
   for (std::uint32_t b = 0; b < bins.size(); ++b) {
-    const float d2 = nearest.nearest_d2(b);
-    const bool hit = d2 < std::numeric_limits<float>::infinity();
-    scan.ranges[b] = hit ? std::sqrt(d2) : empty;
+    // The filters keep d^2 < range_max^2, but the square root of the largest
+    // such d^2 can round up to range_max itself; the range is written only
+    // when it reads as a hit, so the scan obeys core/range_reading.hpp.
+    const float r = std::sqrt(nearest.nearest_d2(b));
+    const bool hit = is_hit(r, params.range_min_m, params.range_max_m);
+    scan.ranges[b] = hit ? r : empty;
     filled += hit ? 1u : 0u;
   }
   return filled;

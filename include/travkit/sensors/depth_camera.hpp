@@ -127,9 +127,9 @@ inline float openni_xml_value(const std::string& block, const std::string& tag) 
   R << 0.f, 0.f, 1.f, -1.f, 0.f, 0.f, 0.f, -1.f, 0.f;
   return R;
 }
-[[nodiscard]] inline Pose3f T_body_optical() noexcept {
-  Pose3f T = Pose3f::Identity();
-  T.linear() = R_body_optical();
+[[nodiscard]] inline Pose3d T_body_optical() noexcept {
+  Pose3d T = Pose3d::Identity();
+  T.linear() = R_body_optical().cast<double>();
   return T;
 }
 

@@ -21,10 +21,16 @@ namespace travkit::sensors {
 /// sweep theta from 120 deg (30 deg below the horizon, the floor from about
 /// 1.7 x the mount height on) up to 75 deg, and phi over the front half.
 struct StepperLidarParams {
+  /// Most readings per sweep on either axis: a full turn in 0.0055 deg
+  /// steps, finer than any stepper resolves. More is a corrupt configuration
+  /// (a tiny full_step_deg would otherwise let any count pass the microstep
+  /// check), and StepperSliceMapper tabulates a sine and a cosine per step.
+  static constexpr std::uint32_t kMaxSteps = 65536;
+
   float full_step_deg = 0.9f;           ///< [deg] motor full step, in (0, 90]
   std::uint32_t microstepping = 16;     ///< microsteps per full step: 1, 2, 4, 8 or 16
-  std::uint32_t azimuth_steps = 800;    ///< readings per azimuth sweep, >= 1
-  std::uint32_t elevation_steps = 400;  ///< readings per elevation sweep, >= 1
+  std::uint32_t azimuth_steps = 800;    ///< readings per azimuth sweep, in [1, kMaxSteps]
+  std::uint32_t elevation_steps = 400;  ///< readings per elevation sweep, in [1, kMaxSteps]
   float azimuth_span_deg = 180.f;       ///< [deg] in (0, 360]
   float elevation_span_deg = 45.f;      ///< [deg] in (0, 180]
   float azimuth_start_deg = -90.f;      ///< [deg] phi of column 0, finite; -90 centres 180 deg on +x
@@ -69,6 +75,8 @@ struct StepperLidarParams {
   // A motor can only stop on microsteps: a reading every fractional microstep
   // would drift, so span / steps must be a whole number of them.
   void check_whole_microsteps(const char* field, std::uint32_t steps, float span_deg) const {
+    if (steps > kMaxSteps)
+      travkit::detail::throw_error("StepperLidarParams: ", field, " = ", steps, " must be <= kMaxSteps = ", kMaxSteps);
     const double per_reading = steps == 0 ? 0.0 : double(span_deg) / double(steps) / microstep_deg();
     if (!(std::round(per_reading) >= 1.0 && std::abs(per_reading - std::round(per_reading)) < 1e-6))
       travkit::detail::throw_error("StepperLidarParams: ", field, " = ", steps, " must be >= 1 and make span / steps",

@@ -1,4 +1,4 @@
-#include "travkit/exploration/sim_exploration_config.hpp"
+#include "travkit/sim/exploration/sim_exploration_config.hpp"
 
 #include <catch2/catch.hpp>
 

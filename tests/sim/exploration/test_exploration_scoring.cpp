@@ -1,4 +1,4 @@
-#include "travkit/exploration/exploration_scoring.hpp"
+#include "travkit/sim/exploration/exploration_scoring.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,12 @@
 #pragma once
 // Umbrella header of travkit's simulator: rays, primitives and scenes, the
 // ready scenes of papers 000 and 003, range noise, and the simulated
-// VLP-16, depth camera, 2D LiDAR and stepper-motor LiDAR that cast into them.
+// VLP-16, depth camera, 2D LiDAR and stepper-motor LiDAR that cast into them,
+// and the auto-mapping loop of paper 003 run in those scenes with its scoring.
 #include "travkit/sim/depth_camera_sim.hpp"
+#include "travkit/sim/exploration/exploration_scoring.hpp"
+#include "travkit/sim/exploration/sim_exploration_config.hpp"
+#include "travkit/sim/exploration/simulated_exploration.hpp"
 #include "travkit/sim/furniture.hpp"
 #include "travkit/sim/lidar2d_sim.hpp"
 #include "travkit/sim/noise.hpp"

@@ -27,6 +27,10 @@ namespace travkit::sim {
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
     if (!waypoints[k].allFinite()) throw_error("sample_path: waypoint ", k, " is not finite");
   }
+  // One waypoint is one pose facing +x. Said here, before the loops, so that
+  // GCC 12 does not follow a one-element route into them and warn
+  // (-Warray-bounds) about reads the loop conditions rule out.
+  if (waypoints.size() == 1) return {Pose2{waypoints[0].x(), waypoints[0].y(), 0.0}};
   std::vector<Pose2> poses;
   double heading = 0.0;
   for (std::size_t k = 1; k < waypoints.size(); ++k) {

@@ -21,7 +21,7 @@ namespace travkit::sim {
 /// The optical frame pose of a camera whose body frame (REP-103) sits at
 /// T_world_body: T_world_body * sensors::T_body_optical().
 [[nodiscard]] inline Pose3d world_optical_from_body(const Pose3d& T_world_body) noexcept {
-  return T_world_body * sensors::T_body_optical().cast<double>();
+  return T_world_body * sensors::T_body_optical();
 }
 
 /// Renders depth images from T_world_optical (z forward, x right, y down).

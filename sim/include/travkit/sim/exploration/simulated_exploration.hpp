@@ -24,7 +24,7 @@
 #include "travkit/exploration/grid_planner.hpp"
 #include "travkit/exploration/passability.hpp"
 #include "travkit/exploration/scan_window.hpp"
-#include "travkit/exploration/sim_exploration_config.hpp"
+#include "travkit/sim/exploration/sim_exploration_config.hpp"
 #include "travkit/exploration/valid_area.hpp"
 #include "travkit/mapping/occupancy_grid.hpp"
 #include "travkit/mapping/scan_insertion.hpp"

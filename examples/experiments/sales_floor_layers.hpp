@@ -202,15 +202,15 @@ inline ObstacleScore score_obstacle(const mapping::OccupancyGrid& layer, const E
   }
   const double pitch = double(options.camera_pitch_deg) * kPi<double> / 180.0;
   const Pose3d T_base_camera = make_pose<double>(0.0, 0.0, double(options.camera_height_m), 0.0, pitch, 0.0);
-  const Pose3d T_base_optical = T_base_camera * Pose3d(sensors::T_body_optical().cast<double>());
+  const Pose3d T_base_optical = T_base_camera * sensors::T_body_optical();
   pff::PffParams params;
-  params.T_base_sensor = T_base_optical.cast<float>();
+  params.T_base_sensor = T_base_optical;
   params.robot_height_m = options.robot_height_m;
   pff::DepthImageFilter depth_filter(params, intrinsics);
   sim::DepthCameraSimulator camera(
       intrinsics, options.noise ? sim::RangeNoise::depth_camera_default() : sim::RangeNoise::none(), options.seed + 1);
-  const Pose3f T_base_scan = depth_filter.T_base_scan();
-  const Eigen::Vector2d scan_in_base(double(T_base_scan.translation().x()), double(T_base_scan.translation().y()));
+  const Pose3d T_base_scan = depth_filter.T_base_scan();
+  const Eigen::Vector2d scan_in_base(T_base_scan.translation().x(), T_base_scan.translation().y());
   mapping::InsertionParams depth_insertion;
   depth_insertion.no_return_clear_m = 0.0f;
   depth_insertion.clear_from_m = options.camera_blind_m;

@@ -1,10 +1,10 @@
-#include "travkit/exploration/simulated_exploration.hpp"
+#include "travkit/sim/exploration/simulated_exploration.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cstdio>
 
-#include "travkit/exploration/exploration_scoring.hpp"
+#include "travkit/sim/exploration/exploration_scoring.hpp"
 #include "travkit/sim/paper000_scenes.hpp"
 #include "travkit/sim/sales_floor_scene.hpp"
 

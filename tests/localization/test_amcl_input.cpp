@@ -1,0 +1,132 @@
+// AMCL's per-call data contract: NaN or infinite odometry, a broken scan
+// header or sensor pose is skipped with a status saying so, the particles
+// stay finite, and the next good input carries on tracking.
+#include "travkit/localization/amcl.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "amcl_test_world.hpp"
+
+using travkit::LaserScan;
+using travkit::Pose2;
+using travkit::localization::Amcl;
+using travkit::localization::AmclParams;
+using travkit::localization::AmclStatus;
+using travkit::mapping::OccupancyGrid;
+
+namespace {
+
+// A 6 m x 4 m room with an L-shaped partition, so a scan fixes the pose.
+OccupancyGrid partitioned_room() {
+  OccupancyGrid map(120, 80, 0.05);
+  for (int j = 0; j < map.height(); ++j) {
+    for (int i = 0; i < map.width(); ++i) {
+      const bool wall = i == 0 || j == 0 || i == 119 || j == 79 || (i == 40 && j < 50) || (j == 50 && i >= 40 && i < 70);
+      map.set_probability(i, j, wall ? 1.0f : 0.0f);
+    }
+  }
+  return map;
+}
+
+bool finite_particles(const Amcl& amcl) {
+  for (const auto& p : amcl.particles()) {
+    if (!travkit::is_finite(p.pose) || !std::isfinite(p.weight)) return false;
+  }
+  return travkit::is_finite(amcl.estimate().pose) && amcl.estimate().covariance.allFinite();
+}
+
+}  // namespace
+
+TEST_CASE("AMCL skips non-finite odometry with a status and keeps tracking", "[localization][amcl][contract]") {
+  const OccupancyGrid map = partitioned_room();
+  AmclParams params;
+  params.min_particles = 300;
+  params.max_particles = 2000;
+  Amcl amcl(map, params, 3);
+  REQUIRE_FALSE(amcl.update(Pose2{}, LaserScan{}, Pose2{}));
+  CHECK(amcl.last_status() == AmclStatus::kNotInitialized);
+
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  cov.diagonal() << 0.01, 0.01, 0.005;
+  Pose2 truth{1.0, 1.0, 0.3};
+  amcl.initialize(truth, cov);
+  const amcl_test::World world = amcl_test::grid_world(map);
+  travkit::sim::NoiseSource noise(travkit::sim::RangeNoise{true, 0.01, 0.0, 0.0}, 9);
+  LaserScan scan;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::size_t rejected = 0;
+  for (int k = 0; k < 60; ++k) {
+    truth = truth * Pose2{0.05, 0.0, 0.02};  // odometry = truth in this test
+    world.scan(truth, noise, scan);
+    scan.stamp = 0.1 * k;
+    if (k == 20 || k == 21 || k == 40) {
+      // Three bad odometry lines, as a real log had them.
+      const Pose2 bad = k == 20 ? Pose2{nan, truth.y, truth.yaw} : k == 21 ? Pose2{truth.x, inf, truth.yaw}
+                                                                          : Pose2{truth.x, truth.y, nan};
+      CHECK_FALSE(amcl.update(bad, scan, Pose2{}));
+      CHECK(amcl.last_status() == AmclStatus::kOdometryRejected);
+      ++rejected;
+      continue;
+    }
+    amcl.update(truth, scan, Pose2{});
+    CHECK(amcl.last_status() != AmclStatus::kOdometryRejected);
+    REQUIRE(finite_particles(amcl));
+  }
+  CHECK(amcl.rejected_updates() == rejected);
+  // Still tracking after the bad lines, not dead and not jumped.
+  CHECK(std::hypot(amcl.estimate().pose.x - truth.x, amcl.estimate().pose.y - truth.y) < 0.15);
+  CHECK(std::string(travkit::localization::to_string(AmclStatus::kOdometryRejected)).find("odometry") !=
+        std::string::npos);
+}
+
+TEST_CASE("AMCL skips a broken scan header or sensor pose with a status", "[localization][amcl][contract]") {
+  const OccupancyGrid map = partitioned_room();
+  AmclParams params;
+  params.min_particles = 300;
+  params.max_particles = 1000;
+  Amcl amcl(map, params, 5);
+  amcl.initialize(Pose2{1.0, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 0.01);
+  const amcl_test::World world = amcl_test::grid_world(map);
+  travkit::sim::NoiseSource noise(travkit::sim::RangeNoise{}, 1);
+  LaserScan scan;
+  world.scan(Pose2{1.0, 1.0, 0.0}, noise, scan);
+
+  LaserScan broken = scan;
+  broken.range_max = std::numeric_limits<float>::quiet_NaN();
+  CHECK_FALSE(amcl.update(Pose2{}, broken, Pose2{}));
+  CHECK(amcl.last_status() == AmclStatus::kScanRejected);
+  broken = scan;
+  broken.angle_increment = std::numeric_limits<float>::infinity();
+  CHECK_FALSE(amcl.update(Pose2{}, broken, Pose2{}));
+  CHECK(amcl.last_status() == AmclStatus::kScanRejected);
+  CHECK_FALSE(amcl.update(Pose2{}, scan, Pose2{0.0, std::nan(""), 0.0}));
+  CHECK(amcl.last_status() == AmclStatus::kScanRejected);
+  CHECK(amcl.rejected_updates() == 3u);
+
+  // Finite poses whose increment overflows are refused too.
+  CHECK(amcl.update(Pose2{1e308, 0.0, 0.0}, scan, Pose2{}));  // the first pose only anchors odometry
+  CHECK_FALSE(amcl.update(Pose2{-1e308, 0.0, 0.0}, scan, Pose2{}));
+  CHECK(amcl.last_status() == AmclStatus::kOdometryRejected);
+  REQUIRE(finite_particles(amcl));
+
+  // A scan with no usable beam moves the particles only.
+  LaserScan empty = scan;
+  for (float& r : empty.ranges) r = std::numeric_limits<float>::infinity();
+  amcl.force_update();
+  CHECK(amcl.update(Pose2{1e308, 0.0, 0.0}, empty, Pose2{}));
+  CHECK(amcl.last_status() == AmclStatus::kMotionOnly);
+  CHECK_FALSE(amcl.update(Pose2{1e308, 0.0, 0.0}, scan, Pose2{}));
+  CHECK(amcl.last_status() == AmclStatus::kBelowMotionThreshold);
+}
+
+TEST_CASE("KLD bins take poses far off any map without overflow", "[localization][amcl][contract]") {
+  travkit::localization::KldBins bins(64, 0.5, 0.2);
+  CHECK(bins.add(Pose2{1e300, -1e300, 0.0}));
+  CHECK_FALSE(bins.add(Pose2{1e300, -1e300, 0.0}));
+  CHECK(bins.add(Pose2{std::nan(""), 0.0, 0.0}));
+}
