@@ -1,10 +1,13 @@
 // localization::Amcl::update on a small fixed map (a 4 m x 3 m room with a
 // box, 0.1 m cells, 20 to 100 particles) with odometry poses, scan headers,
 // ranges and sensor poses from the input, NaN, inf, 1e300 and denormals
-// included. update() may throw travkit::Error only for what its comment
-// lists (a malformed scan header, ...); anything else must be skipped, not
-// absorbed into the particles. After every update that ran, the set holds
-// min..max particles with finite weights summing to 1. Then a run of good
+// included. update() is documented never to throw for bad per-call data
+// (any exception escaping it is a bug) and to skip it with a status,
+// keeping the filter's state: when it does not run, the particles must be
+// bit-identical to before and rejected_updates() must count the
+// kOdometryRejected / kScanRejected skips. After every update that ran,
+// the set holds min..max particles with finite weights summing to 1. Then
+// a run of good
 // input follows (odometry moving 0.3 m a step, scans simulated in the room):
 // the filter must run on it (not be silently dead) and end with a finite
 // estimate and covariance.
@@ -25,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -41,6 +45,7 @@ using travkit::LaserScan;
 using travkit::Pose2;
 using travkit::localization::Amcl;
 using travkit::localization::AmclParams;
+using travkit::localization::AmclStatus;
 using travkit::mapping::OccupancyGrid;
 
 constexpr int kWidth = 40, kHeight = 30;
@@ -152,17 +157,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Pose2 T_base_sensor;
   LaserScan header = default_header();
   LaserScan scan;
+  std::size_t rejected = 0;
+  std::vector<travkit::localization::Particle> before;
   const auto step = [&](bool force) {
     if (force) amcl.force_update();
-    try {
-      if (amcl.update(odometry, scan, T_base_sensor)) {
-        check_set(amcl);
-        return true;
-      }
-    } catch (const travkit::Error&) {
-      // A malformed scan header or pose, as update() documents.
+    before = amcl.particles();
+    const bool ran = amcl.update(odometry, scan, T_base_sensor);
+    const AmclStatus status = amcl.last_status();
+    if (status == AmclStatus::kOdometryRejected || status == AmclStatus::kOdometryJump ||
+        status == AmclStatus::kScanRejected) {
+      ++rejected;
     }
-    return false;
+    check(amcl.rejected_updates() == rejected);
+    check(ran == (status == AmclStatus::kUpdated || status == AmclStatus::kMotionOnly));
+    if (ran) {
+      check_set(amcl);
+    } else {
+      const auto& after = amcl.particles();
+      check(after.size() == before.size() &&
+            (after.empty() || std::memcmp(after.data(), before.data(), after.size() * sizeof(after[0])) == 0));
+    }
+    return ran;
   };
 
   for (int record = 0; record < 48 && in.remaining() > 0; ++record) {

@@ -596,6 +596,11 @@ def cloud_insertion_seeds():
     write("fuzz_cloud_insertion", "raw_non_rigid_matrix", grid + bytes([4]) + raw + xyz[:1200])
     write("fuzz_cloud_insertion", "pose_1e300",
           grid + bytes([8]) + pose6(1e300, -1e300, 0.45, 0.0, 0.0, 0.0) + pose6(1e30, 0.0, 0.45, 1e300, 0.0, 0.0) + xyz[:600])
+    # A sensor 1e18 m away seeing points next to the origin: with range_max_m =
+    # 3e38 the float range test squares to inf, and the free-space rays start far off the grid.
+    far = b"".join(f32(-1e18 + k * 1e11, -3e17 + k * 7e10, 0.0) for k in range(8))
+    write("fuzz_cloud_insertion", "far_sensor_near_points",
+          grid + bytes([1]) + f32(-1.0, 1.0, 3e38) + pose6(1e18, 3e17, 0.0, 0.0, 0.0, 0.0) + far)
     write("fuzz_cloud_insertion", "nan_inf_points", grid_bytes(16, 16, (0.25, -2.0, -2.0, 0.3)) + b"\0"
           + pose6(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
           + f32(float("nan"), 0, 0.2, float("inf"), 1, 0.2, 3e38, -3e38, 0.2, 1e-45, 1e-45, 0.2, 1.0, 1.0, 0.2,

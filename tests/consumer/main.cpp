@@ -7,7 +7,9 @@
 #include <travkit/travkit.hpp>
 
 // travkit::travkit is the blocks only: the simulator is not on its include path.
-static_assert(!__has_include(<travkit/sim/scene.hpp>), "travkit::travkit must not expose the simulator");
+#if __has_include(<travkit/sim/scene.hpp>)
+#error "travkit::travkit must not put the simulator on the include path"
+#endif
 
 int main() {
   std::vector<float> xyz = {1.0f, 2.0f, 0.5f, -1.0f, 4.0f, 0.25f};

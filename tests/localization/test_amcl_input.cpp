@@ -130,3 +130,34 @@ TEST_CASE("KLD bins take poses far off any map without overflow", "[localization
   CHECK_FALSE(bins.add(Pose2{1e300, -1e300, 0.0}));
   CHECK(bins.add(Pose2{std::nan(""), 0.0, 0.0}));
 }
+
+TEST_CASE("AMCL re-anchors after an odometry jump and refuses a start far off the map", "[localization][amcl][contract]") {
+  const OccupancyGrid map = partitioned_room();
+  AmclParams params;
+  params.min_particles = 300;
+  params.max_particles = 1000;
+  Amcl amcl(map, params, 8);
+  CHECK_THROWS_WITH(amcl.initialize(Pose2{1e248, 0.0, 0.0}, Eigen::Matrix3d::Identity() * 0.01),
+                    Catch::Contains("off the map"));
+  CHECK_THROWS_WITH(amcl.initialize(Pose2{1.0, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 1e300),
+                    Catch::Contains("covariance"));
+  amcl.initialize(Pose2{1.0, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 0.01);
+  const amcl_test::World world = amcl_test::grid_world(map);
+  travkit::sim::NoiseSource noise(travkit::sim::RangeNoise{}, 2);
+  LaserScan scan;
+  world.scan(Pose2{1.0, 1.0, 0.0}, noise, scan);
+  CHECK(amcl.update(Pose2{}, scan, Pose2{}));
+  // A finite but absurd odometry reading (a reset, a corrupt line): rejected, particles kept.
+  const std::vector<travkit::localization::Particle> before = amcl.particles();
+  CHECK_FALSE(amcl.update(Pose2{1e200, 0.0, 0.0}, scan, Pose2{}));
+  CHECK(amcl.last_status() == AmclStatus::kOdometryJump);
+  CHECK(amcl.particles().size() == before.size());
+  CHECK(amcl.particles()[0].pose.x == before[0].pose.x);
+  // Re-anchored there: the next small step is motion again, and the estimate stays finite.
+  CHECK(amcl.update(Pose2{1e200, 0.0, 0.0} * Pose2{0.0, 0.0, 0.6}, scan, Pose2{}));
+  REQUIRE(finite_particles(amcl));
+  CHECK(std::hypot(amcl.estimate().pose.x - 1.0, amcl.estimate().pose.y - 1.0) < 0.3);
+  AmclParams bad = params;
+  bad.max_odometry_step_m = 0.1;  // below update_min_distance_m
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("max_odometry_step_m"));
+}

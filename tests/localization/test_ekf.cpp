@@ -276,7 +276,6 @@ TEST_CASE("a noise matrix that is not a covariance is refused, never absorbed", 
   CHECK((drone.covariance().diagonal().array() >= 0.0).all());
 
   // An indefinite R with positive variances, and a negative one, are refused.
-  models::UnicycleModel model;
   models::RangeBearingMeasurement<3> sensor;
   sensor.landmark = {4.0, 2.0};
   Ekf<3> ekf(Eigen::Vector3d(1.0, 2.0, 0.5), 0.01 * Eigen::Matrix3d::Identity());

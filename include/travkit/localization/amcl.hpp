@@ -44,6 +44,8 @@ enum class AmclStatus : std::uint8_t {
   kBelowMotionThreshold,  ///< odometry moved less than the update thresholds: nothing ran
   kNotInitialized,      ///< initialize() or initialize_global() has not been called
   kOdometryRejected,    ///< the odometry pose, or its increment, was not finite: skipped, state kept
+  kOdometryJump,        ///< the increment was longer than max_odometry_step_m (an odometry reset
+                        ///< or a corrupt reading): particles kept, odometry re-anchored here
   kScanRejected,        ///< the scan's header failed LaserScan::check_header, or T_base_sensor
                         ///< was not finite: skipped, state kept
 };
@@ -56,6 +58,7 @@ enum class AmclStatus : std::uint8_t {
     case AmclStatus::kBelowMotionThreshold: return "below the motion threshold";
     case AmclStatus::kNotInitialized: return "not initialised";
     case AmclStatus::kOdometryRejected: return "odometry rejected (not finite)";
+    case AmclStatus::kOdometryJump: return "odometry jump rejected (longer than max_odometry_step_m; re-anchored)";
     case AmclStatus::kScanRejected: return "scan rejected (bad header or sensor pose)";
   }
   return "unknown";
@@ -125,7 +128,7 @@ class BasicAmcl {
   BasicAmcl(const Grid& map, const AmclParams& params, BasicParticleRng<Engine> rng)
       : params_((params.validate(), params)), field_(map, params.likelihood), rng_(std::move(rng)),
         bins_(2 * params.max_particles, params.bin_xy_m, params.bin_yaw_rad), resolution_(double(map.resolution())),
-        width_(int(map.width())), origin_(Pose2(map.origin())) {
+        width_(int(map.width())), height_(int(map.height())), origin_(Pose2(map.origin())) {
     const GridThresholds thresholds = grid_thresholds(map);
     for (int j = 0; j < int(map.height()); ++j) {
       for (int i = 0; i < width_; ++i) {
@@ -144,15 +147,28 @@ class BasicAmcl {
  public:
   /// max_particles particles drawn from N(mean, covariance), covariance over
   /// (x [m], y [m], yaw [rad]).
-  /// \throw travkit::Error unless mean is finite and covariance finite,
-  ///        symmetric and positive semi-definite.
+  /// \throw travkit::Error unless mean is finite and within one map size
+  ///        of the map, and covariance finite, symmetric, positive
+  ///        semi-definite and with variances of at most 1e12.
   void initialize(const Pose2& mean, const Eigen::Matrix3d& covariance) {
     using travkit::detail::throw_error;
     if (!(std::isfinite(mean.x) && std::isfinite(mean.y) && std::isfinite(mean.yaw))) {
       throw_error("Amcl::initialize: the mean pose must be finite");
     }
+    // Off the map every particle scores alike and nothing can pull the set
+    // back: a start more than one map size away from it is a mistake.
+    const Eigen::Vector2d in_grid = origin_.inverse().transform(Eigen::Vector2d(mean.x, mean.y)) / resolution_;
+    const double margin = double(width_ + height_);
+    if (!(in_grid.x() >= -margin && in_grid.y() >= -margin && in_grid.x() <= width_ + margin &&
+          in_grid.y() <= height_ + margin)) {
+      throw_error("Amcl::initialize: the mean pose (", mean.x, ", ", mean.y, ") m is more than a map size off the map");
+    }
     if (!covariance.allFinite() || !covariance.isApprox(covariance.transpose(), 1e-9)) {
       throw_error("Amcl::initialize: the covariance must be finite and symmetric");
+    }
+    if (!(covariance.diagonal().maxCoeff() <= 1e12)) {
+      throw_error("Amcl::initialize: covariance diagonal up to ", covariance.diagonal().maxCoeff(),
+                  " is beyond any map (at most 1e12 m^2 or rad^2)");
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
     if (eigen.eigenvalues().minCoeff() < -1e-12 * std::max(1.0, eigen.eigenvalues().maxCoeff())) {
@@ -202,13 +218,17 @@ class BasicAmcl {
   /// last_status() says why not. Never throws for bad per-call data.
   bool update(const Pose2& odometry, const LaserScan& scan, const Pose2& T_base_sensor) {
     status_ = step(odometry, scan, T_base_sensor);
-    if (status_ == AmclStatus::kOdometryRejected || status_ == AmclStatus::kScanRejected) ++rejected_;
+    if (status_ == AmclStatus::kOdometryRejected || status_ == AmclStatus::kOdometryJump ||
+        status_ == AmclStatus::kScanRejected) {
+      ++rejected_;
+    }
     return status_ == AmclStatus::kUpdated || status_ == AmclStatus::kMotionOnly;
   }
 
   /// Why the last update() did or did not run.
   [[nodiscard]] AmclStatus last_status() const noexcept { return status_; }
-  /// update() calls skipped for bad data (kOdometryRejected, kScanRejected) since construction.
+  /// update() calls skipped for bad data (kOdometryRejected, kOdometryJump,
+  /// kScanRejected) since construction.
   [[nodiscard]] std::size_t rejected_updates() const noexcept { return rejected_; }
 
   /// The weighted mean pose and covariance of the last update (of the
@@ -232,6 +252,10 @@ class BasicAmcl {
     const Pose2 delta = odometry_last_.inverse() * odometry;
     // Finite poses far apart (1e308 and -1e308) can still give an infinite increment.
     if (!is_finite(delta)) return AmclStatus::kOdometryRejected;
+    if (!(std::hypot(delta.x, delta.y) <= params_.max_odometry_step_m)) {
+      odometry_last_ = odometry;
+      return AmclStatus::kOdometryJump;
+    }
     const bool moved = std::hypot(delta.x, delta.y) >= params_.update_min_distance_m ||
                        std::abs(delta.yaw) >= params_.update_min_angle_rad;
     if (!moved && !force_) return AmclStatus::kBelowMotionThreshold;
@@ -379,6 +403,7 @@ class BasicAmcl {
   KldBins bins_;
   double resolution_;
   int width_;
+  int height_;
   Pose2 origin_;
   std::vector<std::uint32_t> free_cells_;
   std::vector<Particle> particles_, next_;

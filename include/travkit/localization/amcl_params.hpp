@@ -34,6 +34,12 @@ struct AmclParams {
   // When to update.
   double update_min_distance_m = 0.2;          ///< [m] odometry travel that triggers an update, >= 0
   double update_min_angle_rad = kPi<double> / 6;  ///< [rad] odometry rotation that triggers an update, >= 0
+  /// [m] longest odometry travel between two filter runs that is taken as
+  /// motion, > update_min_distance_m. Updates run every update_min_distance_m,
+  /// so a longer increment is an odometry reset or a corrupt reading, not a
+  /// drive: it is rejected (AmclStatus::kOdometryJump) and the odometry is
+  /// re-anchored at the new pose, so the filter carries on from there.
+  double max_odometry_step_m = 10.0;
 
   // Models.
   MotionModel motion_model = MotionModel::kDifferential;
@@ -55,6 +61,7 @@ struct AmclParams {
     positive(kld_z, "kld_z");
     positive(bin_xy_m, "bin_xy_m");
     positive(bin_yaw_rad, "bin_yaw_rad");
+    positive(max_odometry_step_m, "max_odometry_step_m");
     if (!(alpha_slow >= 0.0 && alpha_slow < 1.0)) throw_error("AmclParams.alpha_slow = ", alpha_slow, " must be in [0, 1)");
     if (!(alpha_fast >= 0.0 && alpha_fast < 1.0)) throw_error("AmclParams.alpha_fast = ", alpha_fast, " must be in [0, 1)");
     if (!(recovery_min_p >= 0.0 && recovery_min_p < 1.0)) {
@@ -68,6 +75,10 @@ struct AmclParams {
     }
     if (!(std::isfinite(update_min_angle_rad) && update_min_angle_rad >= 0.0)) {
       throw_error("AmclParams.update_min_angle_rad = ", update_min_angle_rad, " rad must be finite and >= 0");
+    }
+    if (!(max_odometry_step_m > update_min_distance_m)) {
+      throw_error("AmclParams.max_odometry_step_m = ", max_odometry_step_m, " m must be > update_min_distance_m = ",
+                  update_min_distance_m, " m");
     }
     odometry_noise.validate();
     likelihood.validate();
