@@ -21,22 +21,13 @@
 #include <Eigen/Core>
 
 #include "fuzz_input.hpp"
+#include "pose_input.hpp"
 #include "grid_input.hpp"
 #include "travkit/mapping/cloud_insertion.hpp"
 
 namespace {
 
-travkit::Pose3d take_pose3(travkit_fuzz::Input& in, bool raw) {
-  travkit::Pose3d pose = travkit::Pose3d::Identity();
-  if (raw) {
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) pose.matrix()(r, c) = in.take<double>();
-    return pose;
-  }
-  double v[6];
-  for (double& x : v) x = in.take<double>();
-  return travkit::make_pose<double>(v[0], v[1], v[2], v[3], v[4], v[5]);
-}
+using travkit_fuzz::take_pose3;
 
 }  // namespace
 
