@@ -32,6 +32,14 @@ OccupancyGrid partitioned_room() {
   return map;
 }
 
+// A small particle set: these tests are about statuses, not accuracy.
+AmclParams small_set(std::size_t max_particles) {
+  AmclParams params;
+  params.min_particles = 300;
+  params.max_particles = max_particles;
+  return params;
+}
+
 bool finite_particles(const Amcl& amcl) {
   for (const auto& p : amcl.particles()) {
     if (!travkit::is_finite(p.pose) || !std::isfinite(p.weight)) return false;
@@ -43,9 +51,7 @@ bool finite_particles(const Amcl& amcl) {
 
 TEST_CASE("AMCL skips non-finite odometry with a status and keeps tracking", "[localization][amcl][contract]") {
   const OccupancyGrid map = partitioned_room();
-  AmclParams params;
-  params.min_particles = 300;
-  params.max_particles = 2000;
+  const AmclParams params = small_set(2000);
   Amcl amcl(map, params, 3);
   REQUIRE_FALSE(amcl.update(Pose2{}, LaserScan{}, Pose2{}));
   CHECK(amcl.last_status() == AmclStatus::kNotInitialized);
@@ -86,9 +92,7 @@ TEST_CASE("AMCL skips non-finite odometry with a status and keeps tracking", "[l
 
 TEST_CASE("AMCL skips a broken scan header or sensor pose with a status", "[localization][amcl][contract]") {
   const OccupancyGrid map = partitioned_room();
-  AmclParams params;
-  params.min_particles = 300;
-  params.max_particles = 1000;
+  const AmclParams params = small_set(1000);
   Amcl amcl(map, params, 5);
   amcl.initialize(Pose2{1.0, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 0.01);
   const amcl_test::World world = amcl_test::grid_world(map);
@@ -133,9 +137,7 @@ TEST_CASE("KLD bins take poses far off any map without overflow", "[localization
 
 TEST_CASE("AMCL re-anchors after an odometry jump and refuses a start far off the map", "[localization][amcl][contract]") {
   const OccupancyGrid map = partitioned_room();
-  AmclParams params;
-  params.min_particles = 300;
-  params.max_particles = 1000;
+  const AmclParams params = small_set(1000);
   Amcl amcl(map, params, 8);
   CHECK_THROWS_WITH(amcl.initialize(Pose2{1e248, 0.0, 0.0}, Eigen::Matrix3d::Identity() * 0.01),
                     Catch::Contains("off the map"));
