@@ -1,8 +1,10 @@
 find_package(PNG REQUIRED)
 
-add_library(travkit_example_common STATIC common/png_writer.cpp)
+# zlib comes with libpng-dev; the examples read gzip CARMEN logs with it.
+find_package(ZLIB REQUIRED)
+add_library(travkit_example_common STATIC common/png_writer.cpp common/carmen_file.cpp)
 target_include_directories(travkit_example_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(travkit_example_common PUBLIC travkit::travkit PRIVATE PNG::PNG travkit_warnings)
+target_link_libraries(travkit_example_common PUBLIC travkit::travkit PRIVATE PNG::PNG ZLIB::ZLIB travkit_warnings)
 
 # travkit_add_example(<name> <source> [SIM]): an example program linked like a
 # user's; SIM adds the simulator component and the papers' experiments

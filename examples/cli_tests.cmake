@@ -126,7 +126,7 @@ travkit_cli_test(cli_map_from_log EXIT 0 SETUP cli_map
 travkit_cli_test(cli_amcl_log_empty EXIT 1 STDERR "^amcl_log: 'log_empty.clf' holds no FLASER line" NEEDS cli_map
                  COMMAND amcl_log --log log_empty.clf --map map.yaml --out poses_empty.csv)
 travkit_cli_test(cli_amcl_log_nan_odometry EXIT 1
-                 STDERR "^amcl_log: 'log_nan_odometry.clf': all 150 FLASER lines have a NaN or infinite odometry"
+                 STDERR "^amcl_log: 'log_nan_odometry.clf': all 150 FLASER lines have no finite odometry pose"
                  NEEDS cli_map
                  COMMAND amcl_log --log log_nan_odometry.clf --map map.yaml --out poses_nan.csv --particles-max 500
                          --particles-min 100)
@@ -139,7 +139,22 @@ travkit_cli_test(cli_amcl_log_no_beams EXIT 1 STDERR "none of the .* updates had
                          --particles-max 500 --particles-min 100)
 # Some lines NaN: they are skipped and said so; the RMS over the others is a number.
 travkit_cli_test(cli_amcl_log_some_nan_odometry EXIT 0
-                 STDERR "^amcl_log: skipped 15 of 150 FLASER lines whose odometry is NaN or infinite .lines 10, 20,"
+                 STDERR "^amcl_log: skipped 15 of 150 FLASER lines without a finite odometry pose .lines 10, 20,"
                  STDOUT_NOT "nan" NEEDS cli_map
                  COMMAND amcl_log --log log_some_nan_odometry.clf --map map.yaml --out poses_some_nan.csv
                          --particles-max 500 --particles-min 100)
+
+# Tracking on real logs with their raw odometry, scored against the
+# corrected poses, for five seeds each: RMS <= 0.10 m and 2 deg, no line
+# more than 0.5 m off. csail and fhw are not held to it yet
+# (docs/localization.md, "On real logs").
+foreach(real_log seattle freiburg-101)
+  foreach(seed RANGE 1 5)
+    add_test(NAME real_log_amcl_${real_log}_${seed}
+             COMMAND ${CMAKE_COMMAND} -DMAP_FROM_LOG=$<TARGET_FILE:map_from_log> -DAMCL_LOG=$<TARGET_FILE:amcl_log>
+                     -DLOG=${PROJECT_SOURCE_DIR}/tests/data/laser2d/${real_log}-corrected.log.gz
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/real_logs/${real_log}-${seed} -DSEED=${seed}
+                     -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2 -DMAX_OFF_PERCENT=0
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/real_log_tracking.cmake)
+  endforeach()
+endforeach()

@@ -1,4 +1,4 @@
-// Builds an occupancy grid from a CARMEN log by inserting every FLASER
+// Builds an occupancy grid from a CARMEN log (text or gzip) by inserting every FLASER
 // scan at the laser pose written on its line, and saves it as a ROS
 // map_server map (PGM + YAML). A log whose poses were corrected (by SLAM)
 // gives a clean map; a raw log gives its odometry's map, drift and all.
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "carmen_file.hpp"
 #include "cli.hpp"
 #include "input_checks.hpp"
 #include "travkit/localization/carmen_log.hpp"
@@ -28,9 +29,11 @@ constexpr const char* kHelp = R"(usage: map_from_log --log FILE --resolution M -
 
 Inserts every FLASER scan of a CARMEN log at the laser pose of its line
 (x y theta) into an occupancy grid and writes it as a map_server map:
-map.yaml and map.pgm beside it. The map is in the log's frame.
+map.yaml and map.pgm beside it. The map is in the log's frame. Beams are
+spaced by the log's laser-resolution PARAM when it has one, else spread
+over 180 deg; stdout says which, and what the log held.
 
-  --log FILE        the CARMEN log (required)
+  --log FILE        the CARMEN log, text or gzip (required)
   --resolution M    cell side [m] (required), in [0.01, 1]
   --out FILE        the map YAML to write (required); the PGM gets its name
   --max-range M     readings at or beyond this are "no return" [m], > 0 (default 30);
@@ -88,7 +91,9 @@ Options parse_args(int argc, char** argv) {
 }
 
 int run(const Options& o) {
-  const travkit::localization::CarmenLog log = travkit::localization::read_carmen_log_file(o.log_path);
+  travkit::localization::CarmenLog log = travkit_examples::read_carmen_log_any(o.log_path);
+  const std::string spacing = travkit_examples::use_logged_beam_spacing(log);
+  std::printf("map_from_log: read %s; %s\n", travkit_examples::carmen_log_summary(log).c_str(), spacing.c_str());
   if (log.lasers.empty()) throw UnusableInput(travkit_examples::no_flaser_line(o.log_path, log));
   // A scan without a finite pose has no place in the map (insert_scan refuses it).
   std::vector<std::size_t> no_pose;
@@ -153,8 +158,10 @@ int run(const Options& o) {
   } catch (const travkit::Error& e) {
     throw std::runtime_error(e.what());  // an output problem: exit 1, not 2
   }
-  std::printf("map_from_log: %zu scans, %d x %d cells at %.3f m, origin (%.2f, %.2f) -> %s\n", scans,
-              grid.width(), grid.height(), o.resolution_m, grid.origin().x, grid.origin().y, o.out_path.c_str());
+  std::printf("map_from_log: %zu scans inserted at their laser poses (%zu skipped), %zu beams hit, %zu no-return, %zu "
+              "too close or invalid; %d x %d cells at %.3f m, origin (%.2f, %.2f) -> %s\n",
+              scans, no_pose.size(), hits, cleared, ignored, grid.width(), grid.height(), o.resolution_m,
+              grid.origin().x, grid.origin().y, o.out_path.c_str());
   return 0;
 }
 

@@ -48,10 +48,11 @@ inline std::string explain_long_steps(double step, double max_gap_s, const std::
 
 /// Why the CARMEN log read from `path` gave no FLASER line: what it held instead.
 inline std::string no_flaser_line(const std::string& path, const travkit::localization::CarmenLog& log) {
-  const std::size_t other = log.comment_lines + log.skipped_lines + log.odometry.size();
+  const std::size_t other = log.comment_lines + log.skipped_lines + log.odometry.size() + log.params.size();
   if (other == 0) return "'" + path + "' holds no FLASER line (the file is empty)";
   return "'" + path + "' holds no FLASER line, only " + std::to_string(log.comment_lines) + " comment, " +
-         std::to_string(log.odometry.size()) + " ODOM and " + std::to_string(log.skipped_lines) +
+         std::to_string(log.odometry.size()) + " ODOM, " + std::to_string(log.params.size()) + " PARAM and " +
+         std::to_string(log.skipped_lines) +
          " other lines: the scans must be FLASER lines (old-style CARMEN laser messages)";
 }
 

@@ -86,6 +86,8 @@ TEST_CASE("AMCL skips non-finite odometry with a status and keeps tracking", "[l
   CHECK(amcl.rejected_updates() == rejected);
   // Still tracking after the bad lines, not dead and not jumped.
   CHECK(std::hypot(amcl.estimate().pose.x - truth.x, amcl.estimate().pose.y - truth.y) < 0.15);
+  CHECK(amcl.state() == travkit::localization::LocalizationState::kConverged);
+  CHECK(amcl.last_update().cluster_weight >= params.converged_cluster_weight);
   CHECK(std::string(travkit::localization::to_string(AmclStatus::kOdometryRejected)).find("odometry") !=
         std::string::npos);
 }
@@ -162,4 +164,57 @@ TEST_CASE("AMCL re-anchors after an odometry jump and refuses a start far off th
   AmclParams bad = params;
   bad.max_odometry_step_m = 0.1;  // below update_min_distance_m
   CHECK_THROWS_WITH(bad.validate(), Catch::Contains("max_odometry_step_m"));
+}
+
+TEST_CASE("AMCL skips a scan stamped before the last one, takes other beam counts, copes with no free cell",
+          "[localization][amcl][contract]") {
+  const OccupancyGrid map = partitioned_room();
+  Amcl amcl(map, small_set(1000), 11);
+  Pose2 truth{1.0, 1.0, 0.0};
+  amcl.initialize(truth, Eigen::Matrix3d::Identity() * 0.01);
+  const amcl_test::World world = amcl_test::grid_world(map);
+  travkit::sim::NoiseSource noise(travkit::sim::RangeNoise{}, 2);
+  LaserScan scan;
+  world.scan(truth, noise, scan);
+  scan.stamp = 10.0;
+  REQUIRE(amcl.update(truth, scan, Pose2{}));
+  truth = truth * Pose2{0.3, 0.0, 0.0};
+  world.scan(truth, noise, scan);
+  scan.stamp = 9.0;  // older than the last scan used
+  CHECK_FALSE(amcl.update(truth, scan, Pose2{}));
+  CHECK(amcl.last_status() == AmclStatus::kScanOutOfOrder);
+  CHECK(amcl.rejected_updates() == 1u);
+  // Half the beams, same span: used, the end points re-selected.
+  LaserScan half = scan;
+  half.stamp = 11.0;
+  half.ranges.resize(scan.ranges.size() / 2);
+  for (std::size_t k = 0; k < half.ranges.size(); ++k) half.ranges[k] = scan.ranges[2 * k];
+  half.angle_increment = 2.0f * scan.angle_increment;
+  half.angle_max = half.angle_min + half.angle_increment * float(half.ranges.size() - 1);
+  CHECK(amcl.update(truth, half, Pose2{}));
+  CHECK(amcl.last_status() == AmclStatus::kUpdated);
+  CHECK(std::hypot(amcl.estimate().pose.x - truth.x, amcl.estimate().pose.y - truth.y) < 0.2);
+  REQUIRE(finite_particles(amcl));
+
+  // A map with no free cell: a global start is refused, a local one
+  // runs, and recovery has nothing to draw from instead of reading past
+  // an empty list.
+  OccupancyGrid walls(40, 40, 0.05);
+  for (int j = 0; j < 40; ++j) {
+    for (int i = 0; i < 40; ++i) walls.set_probability(i, j, 1.0f);
+  }
+  AmclParams eager = small_set(500);
+  eager.recovery_min_p = 0.0;
+  Amcl blocked(walls, eager, 1);
+  CHECK(blocked.free_cell_count() == 0u);
+  CHECK_THROWS_WITH(blocked.initialize_global(), Catch::Contains("no free cell"));
+  blocked.initialize(Pose2{1.0, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 0.01);
+  for (int k = 0; k < 5; ++k) {
+    LaserScan far = scan;
+    far.stamp = 20.0 + k;
+    blocked.force_update();
+    blocked.update(Pose2{0.1 * k, 0.0, 0.0}, far, Pose2{});
+    CHECK(blocked.last_update().random_particles == 0u);
+  }
+  REQUIRE(finite_particles(blocked));
 }

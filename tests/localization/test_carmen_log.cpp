@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using travkit::localization::CarmenLog;
 using travkit::localization::read_carmen_log;
@@ -27,7 +28,11 @@ TEST_CASE("CARMEN FLASER and ODOM lines on a literal log", "[localization][carme
       "FLASER 3 1.5 81.91 2.25 10.0 -2.0 0.5 9.0 -1.0 0.25 1134864629.9 b21 0.08\n"
       "ODOM 1.0 2.0 -3.0 0.3 0.1 0.0 1134864630.0 b21 0.2\n");
   REQUIRE(log.comment_lines == 1);
-  REQUIRE(log.skipped_lines == 1);
+  REQUIRE(log.skipped_lines == 0);
+  REQUIRE(log.params.size() == 1);
+  REQUIRE(log.params[0].name == "robot_front_laser_max");
+  REQUIRE(travkit::localization::carmen_param(log, "robot_front_laser_max") == 50.0);
+  REQUIRE_FALSE(travkit::localization::carmen_param(log, "robot_frontlaser_offset").has_value());
   REQUIRE(log.lasers.size() == 1);
   REQUIRE(log.odometry.size() == 1);
   const auto& laser = log.lasers[0];
@@ -102,4 +107,33 @@ TEST_CASE("CARMEN reader on the real MIT CSAIL log", "[localization][carmen]") {
   REQUIRE(first.scan.angle_increment == Approx(travkit::deg_to_rad(0.5)));
   // Stamps increase through the log.
   for (std::size_t k = 1; k < log.lasers.size(); ++k) REQUIRE(log.lasers[k].timestamp > log.lasers[k - 1].timestamp);
+}
+
+TEST_CASE("Raw odometry before each scan: file order, copies stamped 0 left out", "[localization][carmen]") {
+  // The layout of the corrected Radish logs: raw ODOM lines, a FLASER line,
+  // then an ODOM copy of the corrected pose with ipc_timestamp 0.
+  const CarmenLog log = parse(
+      "FLASER 1 2.0 5 5 0 5 5 0 100.0 h 0\n"  // no raw odometry before it
+      "ODOM 0.1 0 0 0 0 0 100.0 h 0\n"
+      "ODOM 0.2 0 0 0 0 0 100.0 h 0\n"
+      "FLASER 1 2.0 5.2 5 0 5.2 5 0 100.0 h 0\n"
+      "ODOM 5.2 5 0 0 0 0 0 h 0\n"  // a copy of the corrected pose
+      "FLASER 1 2.0 5.3 5 0 5.3 5 0 100.0 h 0\n"
+      "ODOM 0.4 0 0 0 0 0 99.0 h 0\n"  // stamped earlier: file order still rules
+      "FLASER 1 2.0 5.4 5 0 5.4 5 0 100.0 h 0\n");
+  const std::vector<std::size_t> before = travkit::localization::raw_odometry_before_scans(log);
+  REQUIRE(before.size() == 4);
+  REQUIRE(before[0] == std::size_t(-1));
+  REQUIRE(before[1] == 1);
+  REQUIRE(before[2] == 1);  // the stamped-0 copy is not odometry
+  REQUIRE(before[3] == 3);
+  REQUIRE_FALSE(travkit::localization::is_raw_odometry(log.odometry[2]));
+}
+
+TEST_CASE("set_beam_spacing re-spaces scans from the laser's resolution", "[localization][carmen]") {
+  CarmenLog log = parse("FLASER 3 1 1 1 0 0 0 0 0 0 1.0 h 0\n");
+  travkit::localization::set_beam_spacing(log, travkit::deg_to_rad(1.0));
+  const auto& scan = log.lasers[0].scan;
+  REQUIRE(scan.angle_min == Approx(-travkit::deg_to_rad(1.0)));
+  REQUIRE(scan.angle(2) == Approx(travkit::deg_to_rad(1.0)));
 }

@@ -61,8 +61,8 @@ Frame render(const travkit::sim::Scene& scene, const PinholeIntrinsics& k, doubl
 /// pose DepthImageFilter expects.
 PffParams camera_params(float height, float pitch_down_deg, float roll_deg = 0.0f) {
   PffParams p;
-  p.T_base_sensor = make_pose<double>(0.0f, 0.0f, height, travkit::deg_to_rad(roll_deg),
-                                     travkit::deg_to_rad(pitch_down_deg), 0.0f) *
+  p.T_base_sensor = make_pose<double>(0.0, 0.0, double(height), travkit::deg_to_rad(double(roll_deg)),
+                                      travkit::deg_to_rad(double(pitch_down_deg)), 0.0) *
                     travkit::sensors::T_body_optical();
   p.fov_deg = 90.0f;
   p.resolution_deg = 0.4f;

@@ -404,7 +404,7 @@ std::vector<Eigen::Vector3f> camera_cloud(const Scene& scene, const travkit::sen
 PffParams camera_params(float height, float pitch_down_deg) {
   PffParams p;
   p.T_base_sensor =
-      make_pose<double>(0.0, 0.0, height, 0.0, deg_to_rad(double(pitch_down_deg)), 0.0) * travkit::sensors::T_body_optical();
+      make_pose<double>(0.0, 0.0, double(height), 0.0, deg_to_rad(double(pitch_down_deg)), 0.0) * travkit::sensors::T_body_optical();
   p.robot_height_m = 0.40f;
   p.fov_deg = 90.0f;
   p.resolution_deg = 0.4f;

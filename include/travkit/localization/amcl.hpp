@@ -22,6 +22,7 @@
 #include "travkit/localization/likelihood_field.hpp"
 #include "travkit/localization/motion_model_differential.hpp"
 #include "travkit/localization/motion_model_omni.hpp"
+#include "travkit/localization/particle_clusters.hpp"
 #include "travkit/localization/particle_kld.hpp"
 #include "travkit/localization/particle_resampling.hpp"
 #include "travkit/localization/particle_rng.hpp"
@@ -48,6 +49,17 @@ enum class AmclStatus : std::uint8_t {
                         ///< or a corrupt reading): particles kept, odometry re-anchored here
   kScanRejected,        ///< the scan's header failed LaserScan::check_header, or T_base_sensor
                         ///< was not finite: skipped, state kept
+  kScanOutOfOrder,      ///< the scan's stamp is older than the last one used: skipped, state kept
+};
+
+/// What a user can do with the estimate, from the last filter run.
+enum class LocalizationState : std::uint8_t {
+  kNotInitialized,  ///< no initialize() or initialize_global() yet
+  kConverged,       ///< one cluster holds at least converged_cluster_weight of the particle weight: act on estimate()
+  kAmbiguous,       ///< several clusters share the weight (a global start, look-alike places): estimate() is the
+                    ///< heaviest, not yet to be trusted
+  kLost,            ///< the scans fit the map far worse than they used to (recovery is drawing random
+                    ///< particles): the estimate is stale
 };
 
 /// A short name of a status, for logs.
@@ -60,6 +72,18 @@ enum class AmclStatus : std::uint8_t {
     case AmclStatus::kOdometryRejected: return "odometry rejected (not finite)";
     case AmclStatus::kOdometryJump: return "odometry jump rejected (longer than max_odometry_step_m; re-anchored)";
     case AmclStatus::kScanRejected: return "scan rejected (bad header or sensor pose)";
+    case AmclStatus::kScanOutOfOrder: return "scan rejected (stamp older than the last scan used)";
+  }
+  return "unknown";
+}
+
+/// A short name of a state, for logs and CSV columns.
+[[nodiscard]] inline const char* to_string(LocalizationState state) noexcept {
+  switch (state) {
+    case LocalizationState::kNotInitialized: return "not_initialized";
+    case LocalizationState::kConverged: return "converged";
+    case LocalizationState::kAmbiguous: return "ambiguous";
+    case LocalizationState::kLost: return "lost";
   }
   return "unknown";
 }
@@ -71,9 +95,12 @@ struct AmclUpdateStats {
   std::size_t kld_bins = 0;          ///< histogram bins the resampled set occupied
   std::size_t random_particles = 0;  ///< particles drawn over free space (augmented MCL)
   double effective_particles = 0.0;  ///< 1 / sum w^2 before resampling
-  double w_avg = 0.0;   ///< [1/m] mean per-beam likelihood, exp(log p(z | x) / beams), over the particles
-  double w_slow = 0.0;  ///< [1/m] its long-term average (alpha_slow)
-  double w_fast = 0.0;  ///< [1/m] its short-term average (alpha_fast)
+  double w_avg = 0.0;   ///< [1/m] weighted mean per-beam likelihood, exp(log p(z | x) / beams), over the particles
+  double w_best = 0.0;  ///< [1/m] the best particle's per-beam likelihood: what recovery follows
+  double w_slow = 0.0;  ///< [1/m] long-term average of w_best (alpha_slow)
+  double w_fast = 0.0;  ///< [1/m] short-term average of w_best (alpha_fast)
+  std::size_t clusters = 0;     ///< clusters of the weighted set (ParticleClusters, KLD bin sizes)
+  double cluster_weight = 0.0;  ///< the heaviest cluster's share of the weight: the estimate's support
 };
 
 /// The filter. update() takes the odometry pose (the robot's base in the
@@ -82,14 +109,22 @@ struct AmclUpdateStats {
 /// since the last run (or after an initialise or force_update()):
 /// 1. motion: each particle moves by a noisy draw of the odometry increment;
 /// 2. sensor: log w = sum over the selected beams of log p(z) (likelihood field);
-/// 3. estimate: weighted mean pose (circular mean of yaw) and covariance,
-///    yaw differences wrapped;
-/// 4. recovery: w_avg is the weight-averaged per-beam likelihood
+/// 3. estimate: the weighted particles are clustered (ParticleClusters,
+///    bins of the KLD sizes) and the estimate is the heaviest cluster's
+///    weighted mean (circular mean of yaw) and covariance, so it stays on
+///    one hypothesis when the set splits; state() says converged,
+///    ambiguous or lost;
+/// 4. recovery: w_best is the best particle's per-beam likelihood
 ///    exp(log p(z | x) / beams), the geometric mean over beams, so it does
 ///    not swing by orders of magnitude with the number of beams as the
-///    full product would; w_slow and w_fast follow it, and each new
-///    particle is drawn uniformly over free space with probability
-///    p = max(0, 1 - w_fast / w_slow) when p > recovery_min_p;
+///    full product would. The best particle, not the weighted mean of all
+///    (the book's w_avg): motion noise after a fast turn spreads the set
+///    and lowers the mean while the best particle still fits, and only a
+///    scan that no particle explains means the filter is lost. w_slow and
+///    w_fast follow it, and each new particle is drawn uniformly over free
+///    space with probability (p - recovery_min_p) / (1 - recovery_min_p)
+///    when p = 1 - w_fast / w_slow exceeds recovery_min_p: none while the
+///    fit only varies with the surroundings, all at a total collapse;
 /// 5. resampling: the count n = clamp(KLD bound of the bins occupied by a
 ///    resample of the current size and by the random particles, min, max),
 ///    then low-variance selection of n minus the random particles.
@@ -98,8 +133,11 @@ struct AmclUpdateStats {
 ///
 /// Per-call data is checked: a non-finite odometry pose (or increment), a
 /// scan whose header fails LaserScan::check_header or a non-finite sensor
-/// pose is skipped with a status saying so (last_status(), and counted in
-/// rejected_updates()); the filter keeps its state and the next good input
+/// pose, or a scan stamped before the last one used, is skipped with a
+/// status saying so (last_status(), and counted in rejected_updates()). A
+/// scan with a different beam count from the last is used (its beams are
+/// selected afresh; the end-point buffer grows once if it is longer). The
+/// filter keeps its state and the next good input
 /// continues from the last good odometry pose, so bad lines in a log never
 /// turn the particles into NaN.
 ///
@@ -127,7 +165,8 @@ class BasicAmcl {
   template <class Grid>
   BasicAmcl(const Grid& map, const AmclParams& params, BasicParticleRng<Engine> rng)
       : params_((params.validate(), params)), field_(map, params.likelihood), rng_(std::move(rng)),
-        bins_(2 * params.max_particles, params.bin_xy_m, params.bin_yaw_rad), resolution_(double(map.resolution())),
+        bins_(2 * params.max_particles, params.bin_xy_m, params.bin_yaw_rad),
+        clusters_(params.max_particles, params.bin_xy_m, params.bin_yaw_rad), resolution_(double(map.resolution())),
         width_(int(map.width())), height_(int(map.height())), origin_(Pose2(map.origin())) {
     const GridThresholds thresholds = grid_thresholds(map);
     for (int j = 0; j < int(map.height()); ++j) {
@@ -219,7 +258,7 @@ class BasicAmcl {
   bool update(const Pose2& odometry, const LaserScan& scan, const Pose2& T_base_sensor) {
     status_ = step(odometry, scan, T_base_sensor);
     if (status_ == AmclStatus::kOdometryRejected || status_ == AmclStatus::kOdometryJump ||
-        status_ == AmclStatus::kScanRejected) {
+        status_ == AmclStatus::kScanRejected || status_ == AmclStatus::kScanOutOfOrder) {
       ++rejected_;
     }
     return status_ == AmclStatus::kUpdated || status_ == AmclStatus::kMotionOnly;
@@ -228,12 +267,15 @@ class BasicAmcl {
   /// Why the last update() did or did not run.
   [[nodiscard]] AmclStatus last_status() const noexcept { return status_; }
   /// update() calls skipped for bad data (kOdometryRejected, kOdometryJump,
-  /// kScanRejected) since construction.
+  /// kScanRejected, kScanOutOfOrder) since construction.
   [[nodiscard]] std::size_t rejected_updates() const noexcept { return rejected_; }
 
-  /// The weighted mean pose and covariance of the last update (of the
-  /// initial particles before one), stamped with the scan's stamp.
+  /// The mean pose and covariance of the heaviest particle cluster at the
+  /// last update (of the initial particles before one), stamped with the
+  /// scan's stamp.
   [[nodiscard]] const Pose2Estimate& estimate() const noexcept { return estimate_; }
+  /// Whether estimate() can be acted on.
+  [[nodiscard]] LocalizationState state() const noexcept { return state_; }
   [[nodiscard]] const std::vector<Particle>& particles() const noexcept { return particles_; }
   [[nodiscard]] const AmclUpdateStats& last_update() const noexcept { return stats_; }
   [[nodiscard]] const LikelihoodField& likelihood_field() const noexcept { return field_; }
@@ -245,6 +287,7 @@ class BasicAmcl {
     if (particles_.empty()) return AmclStatus::kNotInitialized;
     if (!is_finite(odometry)) return AmclStatus::kOdometryRejected;
     if (scan.header_problem() != nullptr || !is_finite(T_base_sensor)) return AmclStatus::kScanRejected;
+    if (has_stamp_ && scan.stamp < last_stamp_) return AmclStatus::kScanOutOfOrder;
     if (!has_odometry_) {
       odometry_last_ = odometry;
       has_odometry_ = true;
@@ -260,6 +303,8 @@ class BasicAmcl {
                        std::abs(delta.yaw) >= params_.update_min_angle_rad;
     if (!moved && !force_) return AmclStatus::kBelowMotionThreshold;
     move(odometry);
+    last_stamp_ = scan.stamp;
+    has_stamp_ = true;
     stats_ = AmclUpdateStats{};
     field_.endpoints(scan, T_base_sensor, endpoints_);
     stats_.beams_used = endpoints_.size();
@@ -270,15 +315,34 @@ class BasicAmcl {
     }
     weigh();
     compute_estimate(scan.stamp);
-    resample();
+    const double p_random = recovery_probability();
+    state_ = p_random > 0.0 ? LocalizationState::kLost : state_from_clusters();
+    resample(p_random);
     return AmclStatus::kUpdated;
   }
 
   void start() {
     force_ = true;
     has_odometry_ = false;  // the next odometry pose is where these particles are
+    has_stamp_ = false;     // a new start may replay from an earlier time
     w_slow_ = w_fast_ = 0.0;
     compute_estimate(estimate_.stamp);
+    state_ = state_from_clusters();
+  }
+
+  [[nodiscard]] LocalizationState state_from_clusters() const noexcept {
+    return stats_.cluster_weight >= params_.converged_cluster_weight ? LocalizationState::kConverged
+                                                                     : LocalizationState::kAmbiguous;
+  }
+
+  /// The share of random particles: augmented MCL's p = 1 - w_fast / w_slow
+  /// past recovery_min_p, ramped from 0 there to 1 at a total collapse:
+  /// (p - recovery_min_p) / (1 - recovery_min_p). 0 when there is no free
+  /// cell to draw from.
+  [[nodiscard]] double recovery_probability() const noexcept {
+    if (!(params_.alpha_fast > 0.0 && w_slow_ > 0.0) || free_cells_.empty()) return 0.0;
+    const double p = std::max(0.0, 1.0 - w_fast_ / w_slow_);
+    return p > params_.recovery_min_p ? (p - params_.recovery_min_p) / (1.0 - params_.recovery_min_p) : 0.0;
   }
 
   void move(const Pose2& odometry) {
@@ -305,6 +369,7 @@ class BasicAmcl {
     const double inv_beams = 1.0 / double(endpoints_.size());
     const double gamma = params_.likelihood.beam_exponent;
     double total = 0.0, w_avg = 0.0;
+    const double w_best = std::exp(best * inv_beams);
     for (std::size_t i = 0; i < n; ++i) {
       w_avg += particles_[i].weight * std::exp(log_w_[i] * inv_beams);
       weights_[i] = particles_[i].weight * std::exp(gamma * (log_w_[i] - best));
@@ -317,14 +382,15 @@ class BasicAmcl {
       sum_sq += weights_[i] * weights_[i];
     }
     stats_.effective_particles = 1.0 / sum_sq;
-    w_slow_ = w_slow_ == 0.0 ? w_avg : w_slow_ + params_.alpha_slow * (w_avg - w_slow_);
-    w_fast_ = w_fast_ == 0.0 ? w_avg : w_fast_ + params_.alpha_fast * (w_avg - w_fast_);
+    w_slow_ = w_slow_ == 0.0 ? w_best : w_slow_ + params_.alpha_slow * (w_best - w_slow_);
+    w_fast_ = w_fast_ == 0.0 ? w_best : w_fast_ + params_.alpha_fast * (w_best - w_fast_);
     stats_.w_avg = w_avg;
+    stats_.w_best = w_best;
     stats_.w_slow = w_slow_;
     stats_.w_fast = w_fast_;
   }
 
-  void resample() {
+  void resample(double p_random) {
     // KLD: the bins of a resample at the current size give the count.
     low_variance_select(weights_, particles_.size(), rng_.uniform(), indices_);
     bins_.clear();
@@ -333,9 +399,6 @@ class BasicAmcl {
     // Augmented MCL: random particles are counted in the bins too, as every
     // sample is in KLD-sampling, so a spread of random particles raises
     // the count (to max_particles when more than a few percent are random).
-    double p_random = 0.0;
-    if (params_.alpha_fast > 0.0 && w_slow_ > 0.0) p_random = std::max(0.0, 1.0 - w_fast_ / w_slow_);
-    if (p_random <= params_.recovery_min_p) p_random = 0.0;
     next_.clear();
     const double u = rng_.uniform();
     while (p_random > 0.0) {
@@ -367,21 +430,12 @@ class BasicAmcl {
   }
 
   void compute_estimate(double stamp) {
-    double sx = 0.0, sy = 0.0, sc = 0.0, ss = 0.0, total = 0.0;
-    for (const Particle& p : particles_) {
-      sx += p.weight * p.pose.x;
-      sy += p.weight * p.pose.y;
-      sc += p.weight * std::cos(p.pose.yaw);
-      ss += p.weight * std::sin(p.pose.yaw);
-      total += p.weight;
-    }
-    const Pose2 mean{sx / total, sy / total, std::atan2(ss, sc)};
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const Particle& p : particles_) {
-      const Eigen::Vector3d d(p.pose.x - mean.x, p.pose.y - mean.y, angle_difference(p.pose.yaw, mean.yaw));
-      cov.noalias() += (p.weight / total) * (d * d.transpose());
-    }
-    estimate_ = {stamp, mean, cov};
+    double total = 0.0;
+    for (const Particle& p : particles_) total += p.weight;
+    const ParticleCluster cluster = clusters_.heaviest(particles_, total);
+    stats_.clusters = clusters_.cluster_count();
+    stats_.cluster_weight = cluster.weight;
+    estimate_ = {stamp, cluster.mean, cluster.covariance};
   }
 
   /// A random point of free cell `c` with heading `yaw`.
@@ -401,6 +455,7 @@ class BasicAmcl {
   LikelihoodField field_;
   BasicParticleRng<Engine> rng_;
   KldBins bins_;
+  ParticleClusters clusters_;
   double resolution_;
   int width_;
   int height_;
@@ -412,10 +467,13 @@ class BasicAmcl {
   std::vector<BeamEndpoint> endpoints_;
   Pose2 odometry_last_;
   bool has_odometry_ = false;
+  double last_stamp_ = 0.0;
+  bool has_stamp_ = false;
   bool force_ = false;
   double w_slow_ = 0.0, w_fast_ = 0.0;
   AmclUpdateStats stats_;
   AmclStatus status_ = AmclStatus::kNotInitialized;
+  LocalizationState state_ = LocalizationState::kNotInitialized;
   std::size_t rejected_ = 0;
   Pose2Estimate estimate_{0.0, Pose2{}, Eigen::Matrix3d::Zero()};
 };

@@ -26,10 +26,22 @@ struct AmclParams {
   double alpha_slow = 0.001;  ///< decay of the long-term average likelihood, in [0, 1)
   double alpha_fast = 0.1;    ///< decay of the short-term average, in [0, 1); 0 = no random particles
   /// Random particles are drawn only when p = 1 - w_fast / w_slow exceeds
-  /// this, in [0, 1). The book's 0 lets the everyday jitter of w_fast around
-  /// w_slow (p ~ 0.001) seed single random particles that, on a large map
-  /// with look-alike places (corridors), can grow into a wrong mode.
+  /// this, in [0, 1), and then as a share (p - recovery_min_p) /
+  /// (1 - recovery_min_p) of the set. The book's 0 lets the everyday
+  /// jitter of w_fast around w_slow (p ~ 0.001) seed single random
+  /// particles that, on a large map with look-alike places, grow into a
+  /// wrong mode. On real logs the fit also swings with the surroundings
+  /// (down to 0.16 of its average on the museum log
+  /// tests/data/laser2d/fhw-corrected.log.gz, where visitors block half the
+  /// beams, while tracking within 0.2 m): there 0.9 tracks and 0.05 loses
+  /// the robot, while a simulated 0.6 m wheel slip needs the low value to
+  /// recover (soak_amcl). See docs/localization.md, "On real logs".
   double recovery_min_p = 0.05;
+
+  // The estimate.
+  /// Share of the particle weight the heaviest cluster must hold for
+  /// LocalizationState::kConverged, in (0, 1].
+  double converged_cluster_weight = 0.9;
 
   // When to update.
   double update_min_distance_m = 0.2;          ///< [m] odometry travel that triggers an update, >= 0
@@ -64,6 +76,9 @@ struct AmclParams {
     positive(max_odometry_step_m, "max_odometry_step_m");
     if (!(alpha_slow >= 0.0 && alpha_slow < 1.0)) throw_error("AmclParams.alpha_slow = ", alpha_slow, " must be in [0, 1)");
     if (!(alpha_fast >= 0.0 && alpha_fast < 1.0)) throw_error("AmclParams.alpha_fast = ", alpha_fast, " must be in [0, 1)");
+    if (!(converged_cluster_weight > 0.0 && converged_cluster_weight <= 1.0)) {
+      throw_error("AmclParams.converged_cluster_weight = ", converged_cluster_weight, " must be in (0, 1]");
+    }
     if (!(recovery_min_p >= 0.0 && recovery_min_p < 1.0)) {
       throw_error("AmclParams.recovery_min_p = ", recovery_min_p, " must be in [0, 1)");
     }

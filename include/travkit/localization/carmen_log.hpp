@@ -67,12 +67,105 @@ struct CarmenOdometry {
   double logger_timestamp = 0.0;
 };
 
+/// `PARAM name value ...`: one setting of the robot that recorded the log.
+struct CarmenParam {
+  std::size_t line = 0;  ///< 1-based line number in the log
+  std::string name;
+  std::string value;  ///< the word after the name, as written
+};
+
 struct CarmenLog {
   std::vector<CarmenLaser> lasers;      ///< every FLASER line, in file order
   std::vector<CarmenOdometry> odometry;  ///< every ODOM line, in file order
+  std::vector<CarmenParam> params;      ///< every PARAM line with a name and a value, in file order
   std::size_t comment_lines = 0;        ///< lines starting with '#'
-  std::size_t skipped_lines = 0;        ///< lines of other message types (PARAM, SYNC, RAWLASER1, ...)
+  std::size_t skipped_lines = 0;        ///< lines of other message types (SYNC, RAWLASER1, NEFF, ...)
 };
+
+/// True for an ODOM line the robot's wheel encoders wrote. Logs whose poses
+/// were corrected by SLAM (the Radish / Freiburg "-corrected" logs) also
+/// hold ODOM lines stamped ipc_timestamp 0 after each scan, copies of the
+/// corrected pose: those are not odometry, and feeding them to a filter
+/// would hand it the answer.
+[[nodiscard]] inline bool is_raw_odometry(const CarmenOdometry& odometry) noexcept {
+  return odometry.timestamp != 0.0;
+}
+
+/// The number of the last PARAM line called `name`, if it has one that
+/// reads as a finite number.
+[[nodiscard]] inline std::optional<double> carmen_param(const CarmenLog& log, std::string_view name) {
+  for (auto it = log.params.rbegin(); it != log.params.rend(); ++it) {
+    if (it->name != name) continue;
+    const std::optional<double> v = io::detail::parse_number<double>(it->value);
+    if (v && std::isfinite(*v)) return v;
+    return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+/// For every FLASER line (same order as log.lasers), the index into
+/// log.odometry of the last raw ODOM line (is_raw_odometry) before it in the
+/// file, or npos when none precedes it. File order, not timestamps: logs
+/// written with "%g" stamps (1.13486e+09) give hundreds of lines one stamp.
+[[nodiscard]] inline std::vector<std::size_t> raw_odometry_before_scans(const CarmenLog& log) {
+  std::vector<std::size_t> before(log.lasers.size(), std::size_t(-1));
+  std::size_t next_odometry = 0, last_raw = std::size_t(-1);
+  for (std::size_t k = 0; k < log.lasers.size(); ++k) {
+    while (next_odometry < log.odometry.size() && log.odometry[next_odometry].line < log.lasers[k].line) {
+      if (is_raw_odometry(log.odometry[next_odometry])) last_raw = next_odometry;
+      ++next_odometry;
+    }
+    before[k] = last_raw;
+  }
+  return before;
+}
+
+/// For every FLASER line (same order as log.lasers), the robot's raw
+/// odometry at the scan's ipc_timestamp, as a transform lookup would give
+/// it: interpolated (x, y linearly, theta along the shorter arc) between
+/// the last raw ODOM line before the scan in the file and the first after
+/// it when their stamps differ and bracket the scan's; otherwise the last
+/// raw ODOM line before it (logs written with "%g" stamps); nullopt when
+/// no raw ODOM line precedes the scan. Taking the last message alone lags
+/// the scan by up to one odometry period, and a log that drops messages
+/// during a turn can leave a scan with the pose from before the turn.
+[[nodiscard]] inline std::vector<std::optional<Pose2>> raw_odometry_at_scans(const CarmenLog& log) {
+  const std::vector<std::size_t> before = raw_odometry_before_scans(log);
+  std::vector<std::optional<Pose2>> at(log.lasers.size());
+  std::size_t after = 0;  // first raw ODOM after the current scan, in the file
+  for (std::size_t k = 0; k < log.lasers.size(); ++k) {
+    if (before[k] == std::size_t(-1)) continue;
+    const CarmenOdometry& a = log.odometry[before[k]];
+    after = std::max(after, before[k] + 1);
+    while (after < log.odometry.size() &&
+           (log.odometry[after].line < log.lasers[k].line || !is_raw_odometry(log.odometry[after]))) {
+      ++after;
+    }
+    at[k] = a.pose;
+    if (after == log.odometry.size()) continue;
+    const CarmenOdometry& b = log.odometry[after];
+    const double t = log.lasers[k].timestamp;
+    if (!(a.timestamp < b.timestamp && a.timestamp <= t && t <= b.timestamp)) continue;
+    const double u = (t - a.timestamp) / (b.timestamp - a.timestamp);
+    at[k] = Pose2{a.pose.x + u * (b.pose.x - a.pose.x), a.pose.y + u * (b.pose.y - a.pose.y),
+                  wrap_to_pi(a.pose.yaw + u * angle_difference(b.pose.yaw, a.pose.yaw))};
+  }
+  return at;
+}
+
+/// Re-spaces every scan of the log `increment_rad` apart, centred on +x
+/// (CARMEN's front laser), for logs whose PARAM lines give the laser's
+/// angular resolution: 180 beams 1 deg apart span 179 deg, not the 180 deg
+/// read_carmen_log assumes. Preconditions: increment_rad > 0.
+inline void set_beam_spacing(CarmenLog& log, double increment_rad) {
+  for (CarmenLaser& laser : log.lasers) {
+    LaserScan& scan = laser.scan;
+    const double half = 0.5 * increment_rad * double(scan.ranges.size() - 1);
+    scan.angle_min = static_cast<float>(-half);
+    scan.angle_max = static_cast<float>(half);
+    scan.angle_increment = static_cast<float>(scan.ranges.size() > 1 ? increment_rad : 0.0);
+  }
+}
 
 namespace detail {
 
@@ -162,9 +255,10 @@ inline CarmenOdometry parse_odom(const CarmenFields& f, std::size_t line) {
 
 }  // namespace detail
 
-/// Reads a CARMEN log. Tolerated: blank lines, '#' comment lines (counted)
-/// and lines of any other message type (PARAM, SYNC, RAWLASER*, ROBOTLASER*,
-/// ...: counted in skipped_lines, not checked). FLASER and ODOM lines must be
+/// Reads a CARMEN log. Tolerated: blank lines, '#' comment lines (counted),
+/// PARAM lines (kept as text in params; one without a value is skipped) and
+/// lines of any other message type (SYNC, RAWLASER*, ROBOTLASER*, NEFF, ...:
+/// counted in skipped_lines, not checked). FLASER and ODOM lines must be
 /// complete: the exact field count and numbers where numbers belong.
 /// \throw travkit::Error for invalid options or a malformed FLASER or ODOM
 ///        line; the message gives the line number and the field.
@@ -184,6 +278,8 @@ inline CarmenOdometry parse_odom(const CarmenFields& f, std::size_t line) {
       log.lasers.push_back(detail::parse_flaser(fields, line, options));
     } else if (words[0] == "ODOM") {
       log.odometry.push_back(detail::parse_odom(fields, line));
+    } else if (words[0] == "PARAM" && words.size() >= 3) {
+      log.params.push_back({line, std::string(words[1]), std::string(words[2])});
     } else {
       ++log.skipped_lines;
     }
