@@ -1,6 +1,8 @@
 // AMCL on the simulated sales floor (17 m x 12 m at 5 cm): one full filter
 // update (motion, 60-beam likelihood field, KLD count, low-variance
-// resampling) for 1k and 10k particles; the exact distance transform up to
+// resampling) for 1k, 5k and 10k particles; a replay of the real FHW museum
+// log (180-beam scans, raw odometry) at the default settings; the exact
+// distance transform up to
 // 4000^2 cells against a naive windowed search in the same binary; and
 // low-variance resampling against multinomial resampling by binary search.
 #include <benchmark/benchmark.h>
@@ -9,10 +11,17 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
+#include <optional>
+#include <sstream>
+#include <string>
 #include <vector>
 
+#include "gzip_text.hpp"
 #include "travkit/localization/amcl.hpp"
+#include "travkit/localization/carmen_log.hpp"
+#include "travkit/mapping/scan_insertion.hpp"
 #include "travkit/localization/distance_transform.hpp"
 #include "travkit/localization/particle_resampling.hpp"
 #include "travkit/localization/particle_rng.hpp"
@@ -66,7 +75,74 @@ void BM_AmclUpdate_60Beams(benchmark::State& state) {
   state.counters["particles"] = double(amcl.particles().size());
   state.counters["beams"] = double(amcl.last_update().beams_used);
 }
-BENCHMARK(BM_AmclUpdate_60Beams)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AmclUpdate_60Beams)->Arg(1000)->Arg(5000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// A real log, replayed: its map built from the corrected poses at 5 cm,
+// its raw odometry at each scan's time, every setting at its default.
+struct RealLog {
+  travkit::localization::CarmenLog log;
+  std::vector<Pose2> odometry;
+  std::optional<travkit::mapping::OccupancyGrid> map;
+  explicit RealLog(const std::string& path) {
+    std::istringstream text(travkit_examples::read_text_maybe_gzip(path));
+    log = travkit::localization::read_carmen_log(text);
+    if (const auto degrees = travkit::localization::carmen_param(log, "laser_frontlaser_resolution")) {
+      travkit::localization::set_beam_spacing(log, travkit::deg_to_rad(*degrees));
+    }
+    for (const auto& pose : travkit::localization::raw_odometry_at_scans(log)) {
+      odometry.push_back(pose.value_or(Pose2{}));
+    }
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (const auto& laser : log.lasers) {
+      for (std::size_t k = 0; k < laser.scan.ranges.size(); ++k) {
+        const double r = std::min(double(laser.scan.ranges[k]), 30.0);
+        const double a = laser.laser_pose.yaw + double(laser.scan.angle(k));
+        const double x = laser.laser_pose.x + r * std::cos(a), y = laser.laser_pose.y + r * std::sin(a);
+        x0 = std::min(x0, x);
+        y0 = std::min(y0, y);
+        x1 = std::max(x1, x);
+        y1 = std::max(y1, y);
+      }
+    }
+    map.emplace(int((x1 - x0) / 0.05) + 41, int((y1 - y0) / 0.05) + 41, 0.05, Pose2{x0 - 1.0, y0 - 1.0, 0.0});
+    for (auto laser : log.lasers) {
+      laser.scan.range_max = 30.0f;
+      travkit::mapping::insert_scan(*map, laser.scan, laser.laser_pose);
+    }
+  }
+};
+
+// Time per filter run over the FHW museum log (180 beams, 60 used),
+// tracking from the first pose at the default settings; scans that move
+// the robot less than the update thresholds are fed but not counted.
+void BM_AmclLog_FhwDefault(benchmark::State& state) {
+  static const RealLog real(std::string(TRAVKIT_TEST_DATA_DIR) + "/laser2d/fhw-corrected.log.gz");
+  const loc::AmclParams params;
+  loc::Amcl amcl(*real.map, params, 1);
+  const auto restart = [&] {
+    amcl.initialize(real.log.lasers.front().laser_pose, Eigen::Vector3d(0.01, 0.01, 0.003).asDiagonal());
+  };
+  restart();
+  std::size_t next = 0, ran = 0, particles = 0;
+  for (auto _ : state) {
+    bool updated = false;
+    while (!updated) {
+      if (next == real.log.lasers.size()) {
+        state.PauseTiming();
+        restart();
+        next = 0;
+        state.ResumeTiming();
+      }
+      updated = amcl.update(real.odometry[next], real.log.lasers[next].scan, Pose2{});
+      ++next;
+    }
+    ++ran;
+    particles += amcl.particles().size();
+  }
+  state.counters["particles"] = double(particles) / double(std::max<std::size_t>(ran, 1));
+  state.counters["beams"] = double(amcl.last_update().beams_used);
+}
+BENCHMARK(BM_AmclLog_FhwDefault)->Unit(benchmark::kMillisecond);
 
 // Rooms of 5 m (100 cells) with 1 m doors and 0.1% clutter: a building-sized map.
 std::vector<std::uint8_t> building(int n) {

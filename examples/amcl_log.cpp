@@ -50,8 +50,9 @@ odometry since), ref_* the line's laser-pose fields, state the filter's
 (converged, ambiguous, lost; skipped for a line without an update),
 particles its particle count, cluster_weight the share of the weight in
 the heaviest cluster and fit w_fast / w_slow, how well the scans fit the
-map now against the long-term average (recovery starts below 1 - --recovery-min-p), and
-w_best the best particle's per-beam likelihood [1/m].
+map now against the long-term average (recovery starts below 1 - --recovery-min-p),
+w_best the best particle's per-beam likelihood [1/m] and see_through the share
+of beams that pass through a mapped wall at the estimate.
 
   --log FILE            the CARMEN log, text or gzip (required)
   --map FILE            map_server YAML (required)
@@ -72,6 +73,8 @@ w_best the best particle's per-beam likelihood [1/m].
   --recovery-min-p P    random particles only when the fit w_fast / w_slow falls below
                         1 - P, in [0, 0.999] (default 0.05; 0.9 for crowded
                         scenes, see docs/localization.md)
+  --recovery-see-through S  and only while the share of beams seeing through mapped
+                        walls at the estimate averages at least S, in [0, 1] (default 0.2)
   --kidnap-after M      a kidnapping test: after M m of travel the robot is carried,
                         unseen by odometry, to the first later scan at least
                         --kidnap-distance from where it was; stdout says how far it
@@ -109,6 +112,7 @@ struct Options {
   double kidnap_after_m = -1.0;  ///< < 0: no kidnapping
   double kidnap_distance_m = 5.0;
   double recovery_min_p = travkit::localization::AmclParams{}.recovery_min_p;
+  double recovery_see_through = travkit::localization::AmclParams{}.recovery_see_through;
 };
 
 /// A CSV field: "nan" spelled out (some C libraries print "-nan").
@@ -135,7 +139,7 @@ Options parse_args(int argc, char** argv) {
   };
   const auto takes_value = [](const std::string& flag) {
     for (const char* f : {"--log", "--map", "--out", "--png", "--particles-max", "--particles-min", "--seed",
-                          "--laser-offset", "--max-range", "--odometry", "--kidnap-after", "--kidnap-distance", "--recovery-min-p"}) {
+                          "--laser-offset", "--max-range", "--odometry", "--kidnap-after", "--kidnap-distance", "--recovery-min-p", "--recovery-see-through"}) {
       if (flag == f) return true;
     }
     return false;
@@ -168,6 +172,8 @@ Options parse_args(int argc, char** argv) {
       o.odometry = v;
     } else if (flag == "--recovery-min-p") {
       o.recovery_min_p = double(travkit_examples::parse_in_range(flag, v, 0.0f, 0.999f));
+    } else if (flag == "--recovery-see-through") {
+      o.recovery_see_through = double(travkit_examples::parse_in_range(flag, v, 0.0f, 1.0f));
     } else if (flag == "--kidnap-after") {
       o.kidnap_after_m = double(travkit_examples::parse_in_range(flag, v, 0.0f, 1e6f));
     } else if (flag == "--kidnap-distance") {
@@ -308,6 +314,7 @@ int run(const Options& o) {
   params.max_particles = o.particles_max;
   params.likelihood.max_range_m = o.max_range_m;
   params.recovery_min_p = o.recovery_min_p;
+  params.recovery_see_through = o.recovery_see_through;
   travkit::localization::Amcl amcl(map.grid, params, o.seed);
   if (o.global) {
     amcl.initialize_global();
@@ -320,7 +327,7 @@ int run(const Options& o) {
   std::ofstream csv(o.out_path);
   if (!csv) throw std::runtime_error("cannot create '" + o.out_path + "'");
   csv << std::fixed << std::setprecision(6);
-  csv << "t,x,y,yaw,ref_x,ref_y,ref_yaw,state,particles,cluster_weight,fit,w_best\n";
+  csv << "t,x,y,yaw,ref_x,ref_y,ref_yaw,state,particles,cluster_weight,fit,w_best,see_through\n";
   std::vector<Pose2> estimated, logged;
   std::vector<Scored> scored;
   // Odometry as the filter sees it: a kidnapping re-bases the log's
@@ -333,17 +340,19 @@ int run(const Options& o) {
   double seconds = 0.0, travel = 0.0;
   const Pose2* previous_ref = nullptr;
   const auto write_row = [&](const travkit::localization::CarmenLaser& line, const Pose2& est, const char* state,
-                              std::size_t particles, double cluster_weight, double fit, double w_best) {
+                              std::size_t particles, double cluster_weight, double fit, double w_best,
+                              double see_through) {
     csv << line.timestamp << ',' << csv_number(est.x) << ',' << csv_number(est.y) << ',' << csv_number(est.yaw)
         << ',' << csv_number(line.laser_pose.x) << ',' << csv_number(line.laser_pose.y) << ','
         << csv_number(line.laser_pose.yaw) << ',' << state << ',' << particles << ',' << csv_number(cluster_weight)
-        << ',' << csv_number(fit) << ',' << csv_number(w_best) << '\n';
+        << ',' << csv_number(fit) << ',' << csv_number(w_best) << ',' << csv_number(see_through) << '\n';
   };
   for (std::size_t k = 0; k < log.lasers.size(); ++k) {
     const auto& laser = log.lasers[k];
     const Pose2& ref = laser.laser_pose;
     if (k < usable.first || !finite_pose(odometry.poses[k])) {  // counted in usable.no_odometry
-      write_row(laser, {std::nan(""), std::nan(""), std::nan("")}, "skipped", 0, std::nan(""), std::nan(""), std::nan(""));
+      write_row(laser, {std::nan(""), std::nan(""), std::nan("")}, "skipped", 0, std::nan(""), std::nan(""), std::nan(""),
+                std::nan(""));
       continue;
     }
     if (o.kidnap_after_m >= 0.0 && kidnap_row == std::size_t(-1) && travel >= o.kidnap_after_m &&
@@ -385,7 +394,7 @@ int run(const Options& o) {
     const Pose2 est = amcl.estimate().pose * (odometry_at_estimate.inverse() * odom) * T_base_laser;
     const auto& stats = amcl.last_update();
     write_row(fed, est, to_string(amcl.state()), amcl.particles().size(), stats.cluster_weight,
-              stats.w_slow > 0.0 ? stats.w_fast / stats.w_slow : std::nan(""), stats.w_best);
+              stats.w_slow > 0.0 ? stats.w_fast / stats.w_slow : std::nan(""), stats.w_best, stats.see_through);
     if (!finite_pose(est)) {
       no_estimate.push_back(fed.line);
       continue;

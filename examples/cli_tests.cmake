@@ -144,17 +144,31 @@ travkit_cli_test(cli_amcl_log_some_nan_odometry EXIT 0
                  COMMAND amcl_log --log log_some_nan_odometry.clf --map map.yaml --out poses_some_nan.csv
                          --particles-max 500 --particles-min 100)
 
-# Tracking on real logs with their raw odometry, scored against the
-# corrected poses, for five seeds each: RMS <= 0.10 m and 2 deg, no line
-# more than 0.5 m off. csail and fhw are not held to it yet
-# (docs/localization.md, "On real logs").
-foreach(real_log seattle freiburg-101)
-  foreach(seed RANGE 1 5)
-    add_test(NAME real_log_amcl_${real_log}_${seed}
-             COMMAND ${CMAKE_COMMAND} -DMAP_FROM_LOG=$<TARGET_FILE:map_from_log> -DAMCL_LOG=$<TARGET_FILE:amcl_log>
-                     -DLOG=${PROJECT_SOURCE_DIR}/tests/data/laser2d/${real_log}-corrected.log.gz
-                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/real_logs/${real_log}-${seed} -DSEED=${seed}
-                     -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2 -DMAX_OFF_PERCENT=0
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/real_log_tracking.cmake)
+# AMCL on the four bundled real logs (tests/data/laser2d/), maps from their
+# corrected poses, localised with their raw odometry (docs/localization.md,
+# "On real logs"). Tracking from the first pose, seeds 1-5: the issue's
+# limits (RMS <= 0.10 m and 2 deg, no line more than 0.5 m off) on seattle
+# and freiburg-101; csail (yaw RMS 1.9-2.2 deg) and fhw (RMS 0.11 m, 1.5-3.9
+# deg) are held to what they reach now, which is short of those limits.
+# Global starts settle within 30 m of travel and kidnappings (carried 5 m
+# after 100 m) are found again within 20 m, seeds 1-3 of each log.
+function(travkit_real_log_test real_log mode seed)
+  add_test(NAME real_log_amcl_${mode}_${real_log}_${seed}
+           COMMAND ${CMAKE_COMMAND} -DMAP_FROM_LOG=$<TARGET_FILE:map_from_log> -DAMCL_LOG=$<TARGET_FILE:amcl_log>
+                   -DLOG=${PROJECT_SOURCE_DIR}/tests/data/laser2d/${real_log}-corrected.log.gz
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/real_logs/${real_log}-${mode}-${seed} -DSEED=${seed}
+                   -DMODE=${mode} ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/real_log_check.cmake)
+endfunction()
+foreach(seed RANGE 1 5)
+  foreach(real_log seattle freiburg-101)
+    travkit_real_log_test(${real_log} track ${seed} -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2 -DMAX_OFF_PERCENT=0)
+  endforeach()
+  travkit_real_log_test(csail track ${seed} -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2.5 -DMAX_OFF_PERCENT=0)
+  travkit_real_log_test(fhw track ${seed} -DMAX_RMS_M=0.12 -DMAX_RMS_DEG=4.5 -DMAX_OFF_PERCENT=0.5)
+endforeach()
+foreach(seed RANGE 1 3)
+  foreach(real_log csail fhw freiburg-101 seattle)
+    travkit_real_log_test(${real_log} global ${seed} -DMAX_SETTLE_M=30)
+    travkit_real_log_test(${real_log} kidnap ${seed} -DMAX_RECOVER_M=20)
   endforeach()
 endforeach()

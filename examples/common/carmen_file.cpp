@@ -1,34 +1,23 @@
 #include "carmen_file.hpp"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <sstream>
 
+#include "gzip_text.hpp"
 #include "travkit/core/error.hpp"
 
 namespace travkit_examples {
 
 travkit::localization::CarmenLog read_carmen_log_any(const std::string& path,
                                                      const travkit::localization::CarmenReadOptions& options) {
-  // gzread passes a file that is not gzip through unchanged, so one path
-  // reads both; its own buffering keeps memory at one copy of the text.
-  const std::unique_ptr<gzFile_s, int (*)(gzFile)> file(gzopen(path.c_str(), "rb"), gzclose);
-  if (!file) travkit::detail::throw_error("CARMEN log: cannot open '", path, "'");
   std::string text;
-  char buffer[1 << 16];
-  for (;;) {
-    const int n = gzread(file.get(), buffer, sizeof buffer);
-    if (n < 0) {
-      int code = 0;
-      const char* message = gzerror(file.get(), &code);
-      travkit::detail::throw_error("CARMEN log '", path, "': ", message != nullptr ? message : "read error");
-    }
-    if (n == 0) break;
-    text.append(buffer, static_cast<std::size_t>(n));
+  try {
+    text = read_text_maybe_gzip(path);
+  } catch (const travkit::Error& e) {
+    travkit::detail::throw_error("CARMEN log: ", e.what());
   }
   std::istringstream in(text);
   return travkit::localization::read_carmen_log(in, options);

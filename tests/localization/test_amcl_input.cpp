@@ -217,4 +217,8 @@ TEST_CASE("AMCL skips a scan stamped before the last one, takes other beam count
     CHECK(blocked.last_update().random_particles == 0u);
   }
   REQUIRE(finite_particles(blocked));
+
+  // An empty map (a nav_msgs/OccupancyGrid of 0 x 0 cells) is refused by name.
+  const travkit::RosGridView empty{};
+  CHECK_THROWS_WITH(Amcl(empty, small_set(500), 1), Catch::Contains("grid size 0 x 0"));
 }

@@ -137,3 +137,29 @@ TEST_CASE("set_beam_spacing re-spaces scans from the laser's resolution", "[loca
   REQUIRE(scan.angle_min == Approx(-travkit::deg_to_rad(1.0)));
   REQUIRE(scan.angle(2) == Approx(travkit::deg_to_rad(1.0)));
 }
+
+TEST_CASE("Raw odometry at each scan's time: interpolated, midway without stamps, the last alone at the end",
+          "[localization][carmen]") {
+  const CarmenLog log = parse(
+      "ODOM 0 0 0 0 0 0 10.0 h 0\n"
+      "FLASER 1 2.0 0 0 0 0 0 0 10.25 h 0\n"  // a quarter of the way to the next message
+      "ODOM 1 0 3.0 0 0 0 11.0 h 0\n"          // theta 0 -> 3 ...
+      "FLASER 1 2.0 0 0 0 0 0 0 12.0 h 0\n"
+      "ODOM 0 0 0 0 0 0 0 h 0\n"                // a corrected copy: not odometry
+      "ODOM 2 0 -3.0 0 0 0 11.0 h 0\n"          // ... -> -3 along the short arc; stamp equal to the last
+      "FLASER 1 2.0 0 0 0 0 0 0 11.0 h 0\n");  // no raw ODOM after it
+  const auto at = travkit::localization::raw_odometry_at_scans(log);
+  REQUIRE(at.size() == 3);
+  REQUIRE(at[0].has_value());
+  CHECK(at[0]->x == Approx(0.25));
+  CHECK(at[0]->yaw == Approx(0.75));
+  // Stamps 11.0 and 11.0: no time between them, so midway; theta crosses pi.
+  REQUIRE(at[1].has_value());
+  CHECK(at[1]->x == Approx(1.5));
+  CHECK(std::abs(travkit::angle_difference(at[1]->yaw, travkit::kPi<double>)) < 1e-9);
+  REQUIRE(at[2].has_value());
+  CHECK(at[2]->x == Approx(2.0));  // the last message alone
+  // A scan with no raw odometry before it has none.
+  const CarmenLog early = parse("FLASER 1 2.0 0 0 0 0 0 0 1.0 h 0\nODOM 1 0 0 0 0 0 2.0 h 0\n");
+  CHECK_FALSE(travkit::localization::raw_odometry_at_scans(early)[0].has_value());
+}

@@ -164,3 +164,37 @@ TEST_CASE("likelihood field params validate each field", "[localization][likelih
   REQUIRE_THROWS_WITH(bad([](auto& p) { p.beam_exponent = 0.0; }).validate(), Catch::Contains("beam_exponent"));
   REQUIRE_THROWS_AS(LikelihoodField(room(), bad([](auto& p) { p.sigma_hit_m = -1.0; })), travkit::Error);
 }
+
+TEST_CASE("Beams that see through a mapped wall are counted, short ones are not", "[localization][likelihood]") {
+  // A wall at x = 2 m across a 5 m x 5 m map of 5 cm cells.
+  travkit::mapping::OccupancyGrid map(100, 100, 0.05);
+  for (int j = 0; j < 100; ++j) {
+    for (int i = 0; i < 100; ++i) map.set_probability(i, j, i == 40 ? 1.0f : 0.0f);
+  }
+  travkit::localization::LikelihoodFieldParams params;
+  params.max_beams = 0;
+  const travkit::localization::LikelihoodField field(map, params);
+  travkit::LaserScan scan;
+  scan.angle_min = 0.0f;
+  scan.angle_max = 0.0f;
+  scan.angle_increment = 0.0f;
+  scan.range_min = 0.05f;
+  scan.range_max = 20.0f;
+  std::vector<travkit::localization::BeamEndpoint> points;
+  const auto see_through = [&](float range, const travkit::Pose2& robot, const travkit::Pose2& sensor) {
+    scan.ranges = {range};
+    field.endpoints(scan, sensor, points);
+    return field.count_see_through(robot, sensor, points, 0.5);
+  };
+  const travkit::Pose2 robot{1.0, 2.5, 0.0}, none{};
+  CHECK(see_through(1.0f, robot, none) == 0u);   // ends on the wall
+  CHECK(see_through(0.6f, robot, none) == 0u);   // short: someone in front of it
+  CHECK(see_through(1.4f, robot, none) == 0u);   // 0.4 m past it: within the 0.5 m margin
+  CHECK(see_through(2.5f, robot, none) == 1u);   // 1.5 m past it: through the wall
+  CHECK(see_through(2.5f, {1.0, 2.5, travkit::kPi<double>}, none) == 0u);  // facing away: free
+  // The sensor's own offset counts: mounted 0.8 m ahead, a 0.9 m reading
+  // from x = 1.8 crosses the wall at 2.0 and ends at 2.7.
+  CHECK(see_through(0.9f, robot, {0.8, 0.0, 0.0}) == 1u);
+  // Off the map nothing blocks.
+  CHECK(see_through(3.0f, {-5.0, 2.5, 0.0}, none) == 0u);
+}

@@ -101,6 +101,12 @@ struct AmclUpdateStats {
   double w_fast = 0.0;  ///< [1/m] short-term average of w_best (alpha_fast)
   std::size_t clusters = 0;     ///< clusters of the weighted set (ParticleClusters, KLD bin sizes)
   double cluster_weight = 0.0;  ///< the heaviest cluster's share of the weight: the estimate's support
+  /// Share of the beams used that pass through a mapped obstacle, more than
+  /// see_through_margin_m before their end, at the estimate
+  /// (LikelihoodField::count_see_through): high when the pose is wrong, not
+  /// when people block the view.
+  double see_through = 0.0;
+  double see_through_avg = 0.0;  ///< its running average (see_through_alpha), what gates recovery
 };
 
 /// The filter. update() takes the odometry pose (the robot's base in the
@@ -246,6 +252,7 @@ class BasicAmcl {
       particles_[k] = {free_pose(free_cells_[c], kPi<double> * (2.0 * yaw_fraction - 1.0)), 1.0 / n};
     }
     start();
+    global_start_pending_ = params_.global_start_candidates > 1;
   }
 
   /// Runs the next update() whatever the motion since the last one.
@@ -313,19 +320,49 @@ class BasicAmcl {
       stats_.particles = particles_.size();
       return AmclStatus::kMotionOnly;
     }
+    if (global_start_pending_) search_global_start();
     weigh();
     compute_estimate(scan.stamp);
+    stats_.see_through = double(field_.count_see_through(estimate_.pose, T_base_sensor, endpoints_,
+                                                         params_.see_through_margin_m)) /
+                         double(endpoints_.size());
+    see_through_avg_ += params_.see_through_alpha * (stats_.see_through - see_through_avg_);
+    stats_.see_through_avg = see_through_avg_;
     const double p_random = recovery_probability();
     state_ = p_random > 0.0 ? LocalizationState::kLost : state_from_clusters();
     resample(p_random);
     return AmclStatus::kUpdated;
   }
 
+  /// The first scan after a global start: each particle is the best of
+  /// itself and global_start_candidates - 1 uniform draws over free space,
+  /// scored on this scan. A uniform set of max_particles leaves well under
+  /// one particle within 0.5 m and 10 deg of the truth on a building-sized
+  /// map, and the set then locks onto whatever look-alike place had one;
+  /// drawing the start from the first measurement as well (the dual of the
+  /// motion proposal, as Mixture-MCL does) puts dozens there.
+  void search_global_start() {
+    global_start_pending_ = false;
+    for (Particle& p : particles_) {
+      double best = field_.log_likelihood(p.pose, endpoints_);
+      for (std::size_t c = 1; c < params_.global_start_candidates; ++c) {
+        const Pose2 candidate = random_free_pose();
+        const double score = field_.log_likelihood(candidate, endpoints_);
+        if (score > best) {
+          best = score;
+          p.pose = candidate;
+        }
+      }
+    }
+  }
+
   void start() {
     force_ = true;
     has_odometry_ = false;  // the next odometry pose is where these particles are
     has_stamp_ = false;     // a new start may replay from an earlier time
+    global_start_pending_ = false;
     w_slow_ = w_fast_ = 0.0;
+    see_through_avg_ = 0.0;
     compute_estimate(estimate_.stamp);
     state_ = state_from_clusters();
   }
@@ -341,8 +378,17 @@ class BasicAmcl {
   /// cell to draw from.
   [[nodiscard]] double recovery_probability() const noexcept {
     if (!(params_.alpha_fast > 0.0 && w_slow_ > 0.0) || free_cells_.empty()) return 0.0;
+    // A worse fit alone may be a crowd around the robot; only a fit that
+    // fell while the map contradicts the estimate means the pose is wrong.
+    if (see_through_avg_ < params_.recovery_see_through) return 0.0;
     const double p = std::max(0.0, 1.0 - w_fast_ / w_slow_);
-    return p > params_.recovery_min_p ? (p - params_.recovery_min_p) / (1.0 - params_.recovery_min_p) : 0.0;
+    if (!(p > params_.recovery_min_p)) return 0.0;
+    // The share grows with whichever evidence is stronger: how far the fit
+    // fell, or how much of the scan the map rules out at the estimate (in
+    // a look-alike corridor the fit barely falls).
+    const double from_fit = (p - params_.recovery_min_p) / (1.0 - params_.recovery_min_p);
+    const double from_map = (see_through_avg_ - params_.recovery_see_through) / (1.0 - params_.recovery_see_through);
+    return std::min(1.0, std::max(from_fit, from_map));
   }
 
   void move(const Pose2& odometry) {
@@ -404,7 +450,11 @@ class BasicAmcl {
     while (p_random > 0.0) {
       const auto target = std::min(n, static_cast<std::size_t>(p_random * double(n) + u));
       while (next_.size() < target) {
-        next_.push_back({random_free_pose(), 0.0});
+        // Every other one near the estimate: a slip or a small error is
+        // found again there long before a uniform draw lands close to it.
+        const bool local = params_.recovery_local_share > 0.0 &&
+                           rng_.uniform() < params_.recovery_local_share;
+        next_.push_back({local ? near_estimate_pose() : scan_matched_free_pose(), 0.0});
         bins_.add(next_.back().pose);
       }
       const std::size_t grown = std::max(n, kld_count());
@@ -446,6 +496,30 @@ class BasicAmcl {
     return {p.x(), p.y(), yaw};
   }
 
+  Pose2 near_estimate_pose() noexcept {
+    const Pose2& e = estimate_.pose;
+    return {e.x + rng_.normal(params_.recovery_local_std_m), e.y + rng_.normal(params_.recovery_local_std_m),
+            wrap_to_pi(e.yaw + rng_.normal(params_.recovery_local_std_rad))};
+  }
+
+  /// The best of recovery_candidates uniform draws over free space, scored
+  /// on the current scan: a uniform draw lands near a kidnapped robot's
+  /// true pose once in thousands, the best of 20 twenty times as often.
+  Pose2 scan_matched_free_pose() noexcept {
+    Pose2 best = random_free_pose();
+    if (params_.recovery_candidates <= 1 || endpoints_.empty()) return best;
+    double best_score = field_.log_likelihood(best, endpoints_);
+    for (std::size_t c = 1; c < params_.recovery_candidates; ++c) {
+      const Pose2 candidate = random_free_pose();
+      const double score = field_.log_likelihood(candidate, endpoints_);
+      if (score > best_score) {
+        best_score = score;
+        best = candidate;
+      }
+    }
+    return best;
+  }
+
   Pose2 random_free_pose() noexcept {
     const std::uint32_t c = free_cells_[rng_.below(static_cast<std::uint32_t>(free_cells_.size()))];
     return free_pose(c, rng_.uniform(-kPi<double>, kPi<double>));
@@ -470,7 +544,9 @@ class BasicAmcl {
   double last_stamp_ = 0.0;
   bool has_stamp_ = false;
   bool force_ = false;
+  bool global_start_pending_ = false;
   double w_slow_ = 0.0, w_fast_ = 0.0;
+  double see_through_avg_ = 0.0;
   AmclUpdateStats stats_;
   AmclStatus status_ = AmclStatus::kNotInitialized;
   LocalizationState state_ = LocalizationState::kNotInitialized;

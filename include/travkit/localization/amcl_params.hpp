@@ -22,6 +22,11 @@ struct AmclParams {
   double bin_xy_m = 0.5;             ///< [m] KLD histogram bin side in x and y, > 0
   double bin_yaw_rad = deg_to_rad(10.0);  ///< [rad] KLD histogram bin width in yaw, > 0
 
+  /// Poses scored per particle at the first scan after a global start,
+  /// the best kept (Amcl::initialize_global), >= 1; 1 is the book's plain
+  /// uniform start. Costs that many times one update, once.
+  std::size_t global_start_candidates = 20;
+
   // Recovery (augmented MCL, Probabilistic Robotics Table 8.3).
   double alpha_slow = 0.001;  ///< decay of the long-term average likelihood, in [0, 1)
   double alpha_fast = 0.1;    ///< decay of the short-term average, in [0, 1); 0 = no random particles
@@ -42,6 +47,28 @@ struct AmclParams {
   /// Share of the particle weight the heaviest cluster must hold for
   /// LocalizationState::kConverged, in (0, 1].
   double converged_cluster_weight = 0.9;
+  /// [m] how far past a mapped obstacle a beam must end to count as seeing
+  /// through it (AmclUpdateStats::see_through), > 0: beyond the sensor
+  /// model's noise and the map's cell.
+  double see_through_margin_m = 0.5;
+  /// Decay of the running average of see_through, in (0, 1].
+  double see_through_alpha = 0.3;
+  /// Random particles are drawn only while that average is at least this,
+  /// in [0, 1]: a fit that drops while the beams agree with the map at the
+  /// estimate is people or clutter in front of the sensor, not a wrong
+  /// pose. 0 draws on the fit alone, as the book does.
+  double recovery_see_through = 0.2;
+  /// Share of the random particles drawn around the estimate, N(estimate,
+  /// diag(recovery_local_std_m^2, .., recovery_local_std_rad^2)), rather
+  /// than uniformly over free space, in [0, 1]: a wheel slip or a short
+  /// kidnapping is found again near where the filter was.
+  double recovery_local_share = 0.5;
+  double recovery_local_std_m = 1.0;    ///< [m], > 0
+  double recovery_local_std_rad = 0.5;  ///< [rad], > 0
+  /// Each random particle drawn over free space is the best of this many
+  /// uniform draws, scored on the current scan, in [1, 1000]; 1 is the
+  /// book's plain uniform draw.
+  std::size_t recovery_candidates = 20;
 
   // When to update.
   double update_min_distance_m = 0.2;          ///< [m] odometry travel that triggers an update, >= 0
@@ -69,6 +96,9 @@ struct AmclParams {
     const auto positive = [](double v, const char* name) {
       if (!(std::isfinite(v) && v > 0.0)) throw_error("AmclParams.", name, " = ", v, " must be finite and > 0");
     };
+    if (global_start_candidates < 1 || global_start_candidates > 1000) {
+      throw_error("AmclParams.global_start_candidates = ", global_start_candidates, " must be in [1, 1000]");
+    }
     positive(kld_err, "kld_err");
     positive(kld_z, "kld_z");
     positive(bin_xy_m, "bin_xy_m");
@@ -79,6 +109,23 @@ struct AmclParams {
     if (!(converged_cluster_weight > 0.0 && converged_cluster_weight <= 1.0)) {
       throw_error("AmclParams.converged_cluster_weight = ", converged_cluster_weight, " must be in (0, 1]");
     }
+    if (!(std::isfinite(see_through_margin_m) && see_through_margin_m > 0.0)) {
+      throw_error("AmclParams.see_through_margin_m = ", see_through_margin_m, " m must be finite and > 0");
+    }
+    if (!(see_through_alpha > 0.0 && see_through_alpha <= 1.0)) {
+      throw_error("AmclParams.see_through_alpha = ", see_through_alpha, " must be in (0, 1]");
+    }
+    if (!(recovery_see_through >= 0.0 && recovery_see_through <= 1.0)) {
+      throw_error("AmclParams.recovery_see_through = ", recovery_see_through, " must be in [0, 1]");
+    }
+    if (!(recovery_local_share >= 0.0 && recovery_local_share <= 1.0)) {
+      throw_error("AmclParams.recovery_local_share = ", recovery_local_share, " must be in [0, 1]");
+    }
+    if (recovery_candidates < 1 || recovery_candidates > 1000) {
+      throw_error("AmclParams.recovery_candidates = ", recovery_candidates, " must be in [1, 1000]");
+    }
+    positive(recovery_local_std_m, "recovery_local_std_m");
+    positive(recovery_local_std_rad, "recovery_local_std_rad");
     if (!(recovery_min_p >= 0.0 && recovery_min_p < 1.0)) {
       throw_error("AmclParams.recovery_min_p = ", recovery_min_p, " must be in [0, 1)");
     }

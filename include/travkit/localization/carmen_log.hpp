@@ -2,6 +2,7 @@
 // CARMEN log files (the text logs of the CARMEN robot toolkit, as in the
 // Radish and Freiburg data sets): FLASER laser lines with the laser and
 // odometry poses, and ODOM lines.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <fstream>
@@ -121,14 +122,16 @@ struct CarmenLog {
 }
 
 /// For every FLASER line (same order as log.lasers), the robot's raw
-/// odometry at the scan's ipc_timestamp, as a transform lookup would give
-/// it: interpolated (x, y linearly, theta along the shorter arc) between
-/// the last raw ODOM line before the scan in the file and the first after
-/// it when their stamps differ and bracket the scan's; otherwise the last
-/// raw ODOM line before it (logs written with "%g" stamps); nullopt when
-/// no raw ODOM line precedes the scan. Taking the last message alone lags
-/// the scan by up to one odometry period, and a log that drops messages
-/// during a turn can leave a scan with the pose from before the turn.
+/// odometry when the scan was taken, as a transform lookup would give it:
+/// between a, the last raw ODOM line before the scan in the file, and b,
+/// the first after it, at u = (t_scan - t_a) / (t_b - t_a) clamped to
+/// [0, 1] (x, y linearly, theta along the shorter arc); at u = 1/2 when a
+/// and b carry the same stamp (logs written with "%g" stamps, 1.13486e+09,
+/// give hundreds of lines one stamp: the scan is known only to lie between
+/// them); a alone when no raw ODOM line follows; nullopt when none
+/// precedes. Taking a alone lags the scan by up to one odometry period,
+/// 20 deg and more in a fast turn, and a log that drops messages during a
+/// turn can leave a scan with the pose from before the turn.
 [[nodiscard]] inline std::vector<std::optional<Pose2>> raw_odometry_at_scans(const CarmenLog& log) {
   const std::vector<std::size_t> before = raw_odometry_before_scans(log);
   std::vector<std::optional<Pose2>> at(log.lasers.size());
@@ -145,8 +148,13 @@ struct CarmenLog {
     if (after == log.odometry.size()) continue;
     const CarmenOdometry& b = log.odometry[after];
     const double t = log.lasers[k].timestamp;
-    if (!(a.timestamp < b.timestamp && a.timestamp <= t && t <= b.timestamp)) continue;
-    const double u = (t - a.timestamp) / (b.timestamp - a.timestamp);
+    double u = 0.5;
+    if (a.timestamp < b.timestamp) {
+      u = std::clamp((t - a.timestamp) / (b.timestamp - a.timestamp), 0.0, 1.0);
+    } else if (a.timestamp != b.timestamp) {
+      continue;  // stamps running backwards: no telling where the scan lies, keep a
+    }
+    if (!std::isfinite(u)) continue;  // a NaN scan stamp
     at[k] = Pose2{a.pose.x + u * (b.pose.x - a.pose.x), a.pose.y + u * (b.pose.y - a.pose.y),
                   wrap_to_pi(a.pose.yaw + u * angle_difference(b.pose.yaw, a.pose.yaw))};
   }

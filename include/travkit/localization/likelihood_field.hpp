@@ -22,8 +22,8 @@ namespace travkit::localization {
 /// The mixture p(z) = z_hit N(d; 0, sigma_hit) + z_rand / max_range_m for
 /// a beam whose end point lies d [m] from the nearest occupied cell.
 struct LikelihoodFieldParams {
-  double z_hit = 0.9;           ///< weight of the Gaussian around obstacles, in [0, 1]
-  double z_rand = 0.1;          ///< weight of random readings, uniform over [0, max_range_m], in [0, 1]
+  double z_hit = 0.7;           ///< weight of the Gaussian around obstacles, in [0, 1]
+  double z_rand = 0.3;          ///< weight of random readings, uniform over [0, max_range_m], in [0, 1]
   double sigma_hit_m = 0.2;     ///< [m] standard deviation of the hit Gaussian, > 0
   double max_distance_m = 2.0;  ///< [m] distance-transform cap: farther end points (and those off the map) count as this far, > 0
   double max_range_m = 30.0;    ///< [m] readings at or beyond min(this, scan.range_max) are "no return" and skipped, > 0
@@ -93,9 +93,12 @@ class LikelihoodField {
     DistanceTransform transform;
     transform.compute(map, std::max(1, static_cast<int>(cap_cells)));
     log_p_.resize(transform.squared_distances().size());
+    clearance_.resize(log_p_.size());
     for (std::size_t c = 0; c < log_p_.size(); ++c) {
-      const double d = std::sqrt(double(transform.squared_distances()[c])) * resolution_;
-      log_p_[c] = log_p(std::min(d, params.max_distance_m));
+      const double cells = std::sqrt(double(transform.squared_distances()[c]));
+      log_p_[c] = log_p(std::min(cells * resolution_, params.max_distance_m));
+      // 0 only on an obstacle; elsewhere at least 1, the floor of the capped distance.
+      clearance_[c] = cells == 0.0 ? std::uint8_t(0) : std::uint8_t(std::clamp(std::floor(cells), 1.0, 255.0));
     }
     log_p_far_ = log_p(params.max_distance_m);
   }
@@ -148,6 +151,36 @@ class LikelihoodField {
     return m;
   }
 
+  /// How many of `points` (from endpoints(), taken by the sensor at
+  /// T_base_sensor) pass through an obstacle of the map, more than
+  /// `margin_m` [m] before their end, for the robot at T_map_base: readings
+  /// the map says cannot be, whatever moves in front of the sensor. People,
+  /// furniture and other unmapped objects shorten readings; none lengthen
+  /// one through a mapped wall, so a pose at which many beams see through
+  /// walls is a wrong pose (or the map is out of date), where a low
+  /// likelihood alone may be a crowd. Obstacles are the cells at distance 0
+  /// in the distance transform; off the map nothing blocks.
+  [[nodiscard]] std::size_t count_see_through(const Pose2& T_map_base, const Pose2& T_base_sensor,
+                                              const std::vector<BeamEndpoint>& points, double margin_m) const noexcept {
+    const Pose2 q = T_grid_map_ * T_map_base;
+    const double c = std::cos(q.yaw), s = std::sin(q.yaw);
+    const double inv_res = 1.0 / resolution_;
+    const double qx = q.x * inv_res, qy = q.y * inv_res;
+    // The sensor's origin in cells, and each end point, in the grid frame.
+    const double ox = qx + c * T_base_sensor.x * inv_res - s * T_base_sensor.y * inv_res;
+    const double oy = qy + s * T_base_sensor.x * inv_res + c * T_base_sensor.y * inv_res;
+    const double margin_cells = margin_m * inv_res;
+    std::size_t count = 0;
+    for (const BeamEndpoint& p : points) {
+      const double ex = qx + c * p.x - s * p.y, ey = qy + s * p.x + c * p.y;
+      const double length = std::hypot(ex - ox, ey - oy);
+      const double clear = length - margin_cells;  // the part of the ray that must be free
+      if (!(clear > 0.0)) continue;
+      count += ray_hits_obstacle(ox, oy, (ex - ox) / length, (ey - oy) / length, clear) ? 1 : 0;
+    }
+    return count;
+  }
+
   /// Sum of log p(z) over `points` (from endpoints()) for the robot at
   /// T_map_base. End points off the map count as max_distance_m away.
   [[nodiscard]] double log_likelihood(const Pose2& T_map_base, const std::vector<BeamEndpoint>& points) const noexcept {
@@ -168,12 +201,35 @@ class LikelihoodField {
     return log_p_[j * std::size_t(width_) + i];
   }
 
+  /// Whether the ray from (ox, oy) along the unit (dx, dy) [cells] meets an
+  /// obstacle cell within `length` cells. Steps by the clearance less one
+  /// cell (an obstacle cell centred c cells away has no point nearer than
+  /// c - 0.71), at least half a cell, so open space costs a few lookups.
+  [[nodiscard]] bool ray_hits_obstacle(double ox, double oy, double dx, double dy, double length) const noexcept {
+    bool entered = false;
+    for (double t = 0.5; t <= length;) {
+      const double gx = ox + t * dx, gy = oy + t * dy;
+      if (!(gx >= 0.0 && gy >= 0.0 && gx < double(width_) && gy < double(height_))) {
+        if (entered) return false;  // a ray leaves the rectangle once, for good
+        t += 1.0;
+        continue;
+      }
+      entered = true;
+      const std::uint8_t clearance =
+          clearance_[static_cast<std::size_t>(gy) * std::size_t(width_) + static_cast<std::size_t>(gx)];
+      if (clearance == 0) return true;
+      t += std::max(0.5, double(clearance) - 1.0);
+    }
+    return false;
+  }
+
   LikelihoodFieldParams params_;
   int width_;
   int height_;
   double resolution_;
   Pose2 T_grid_map_;
   std::vector<float> log_p_;
+  std::vector<std::uint8_t> clearance_;  // [cells] floor of the capped distance to an obstacle, 0 on one
   float log_p_far_ = 0.0f;
 };
 

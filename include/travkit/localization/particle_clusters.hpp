@@ -41,8 +41,9 @@ class ParticleClusters {
     slot_bin_.assign(capacity, 0);
     mask_ = capacity - 1;
     bin_key_.resize(max_particles);
-    bin_weight_.resize(max_particles);
-    cluster_weight_.resize(max_particles);
+    bin_sums_.resize(max_particles);
+    cluster_sums_.resize(max_particles);
+    root_.resize(max_particles);
     parent_.resize(max_particles);
     particle_bin_.resize(max_particles);
   }
@@ -53,45 +54,47 @@ class ParticleClusters {
   template <class Particles>
   ParticleCluster heaviest(const Particles& particles, double total) {
     clear();
+    // One pass binning the particles with their weighted sums, so the
+    // cluster's mean needs no second look at them (and one cos, sin each).
     const std::size_t n = std::min(particles.size(), particle_bin_.size());
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t b = bin_of(key(particles[i].pose));
+      const auto& p = particles[i];
+      const std::uint32_t b = bin_of(key(p.pose));
       particle_bin_[i] = b;
-      bin_weight_[b] += particles[i].weight;
+      Sums& sum = bin_sums_[b];
+      sum.w += p.weight;
+      sum.x += p.weight * p.pose.x;
+      sum.y += p.weight * p.pose.y;
+      sum.c += p.weight * std::cos(p.pose.yaw);
+      sum.s += p.weight * std::sin(p.pose.yaw);
     }
     join_neighbours();
-    // Cluster weight gathered at each root; the heaviest root wins. Bin 0
-    // is always a root: join() keeps the smaller index as the parent.
-    for (std::uint32_t b = 0; b < bins_; ++b) cluster_weight_[b] = 0.0;
-    for (std::uint32_t b = 0; b < bins_; ++b) cluster_weight_[find(b)] += bin_weight_[b];
+    // Each cluster's sums gathered at its root; the heaviest root wins.
+    // Bin 0 is always a root: join() keeps the smaller index as the parent.
+    for (std::uint32_t b = 0; b < bins_; ++b) cluster_sums_[b] = Sums{};
+    for (std::uint32_t b = 0; b < bins_; ++b) {
+      root_[b] = find(b);
+      cluster_sums_[root_[b]] += bin_sums_[b];
+    }
     std::uint32_t best = 0;
     clusters_ = 0;
     for (std::uint32_t b = 0; b < bins_; ++b) {
-      if (find(b) != b) continue;
+      if (root_[b] != b) continue;
       ++clusters_;
-      if (cluster_weight_[b] > cluster_weight_[best]) best = b;
+      if (cluster_sums_[b].w > cluster_sums_[best].w) best = b;
     }
     ParticleCluster cluster;
-    double sx = 0.0, sy = 0.0, sc = 0.0, ss = 0.0, w = 0.0;
+    const Sums& sum = cluster_sums_[best];
+    if (!(bins_ > 0 && sum.w > 0.0)) return cluster;  // no weight in it (an empty set): weight 0 says so
+    cluster.weight = sum.w / total;
+    cluster.mean = {sum.x / sum.w, sum.y / sum.w, std::atan2(sum.s, sum.c)};
     for (std::size_t i = 0; i < n; ++i) {
-      if (find(particle_bin_[i]) != best) continue;
-      const auto& p = particles[i];
-      sx += p.weight * p.pose.x;
-      sy += p.weight * p.pose.y;
-      sc += p.weight * std::cos(p.pose.yaw);
-      ss += p.weight * std::sin(p.pose.yaw);
-      w += p.weight;
-      ++cluster.particles;
-    }
-    if (!(w > 0.0)) return cluster;  // no weight in it (an empty set): weight 0 says so
-    cluster.weight = w / total;
-    cluster.mean = {sx / w, sy / w, std::atan2(ss, sc)};
-    for (std::size_t i = 0; i < n; ++i) {
-      if (find(particle_bin_[i]) != best) continue;
+      if (root_[particle_bin_[i]] != best) continue;
       const auto& p = particles[i];
       const Eigen::Vector3d d(p.pose.x - cluster.mean.x, p.pose.y - cluster.mean.y,
                               angle_difference(p.pose.yaw, cluster.mean.yaw));
-      cluster.covariance.noalias() += (p.weight / w) * (d * d.transpose());
+      cluster.covariance.noalias() += (p.weight / sum.w) * (d * d.transpose());
+      ++cluster.particles;
     }
     return cluster;
   }
@@ -118,7 +121,9 @@ class ParticleClusters {
       const double clamped = f >= 4.0e18 ? 4.0e18 : f >= -4.0e18 ? f : -4.0e18;
       return std::uint64_t(std::int64_t(clamped)) & kCellMask;
     };
-    const double yaw_cell = std::floor(wrap_to_two_pi(pose.yaw) * double(yaw_bins_) / (2.0 * kPi<double>));
+    // Headings come wrapped to [-pi, pi) from the motion model; wrap_to_pi
+    // returns those at once, where fmod would cost more than the rest.
+    const double yaw_cell = std::floor((wrap_to_pi(pose.yaw) + kPi<double>) * double(yaw_bins_) / (2.0 * kPi<double>));
     const auto yaw = std::uint64_t(std::clamp(yaw_cell >= 0.0 ? int(std::min(yaw_cell, 1e9)) : 0, 0, yaw_bins_ - 1));
     return (cell(pose.x * inv_xy_) << (2 * kCellBits)) | (cell(pose.y * inv_xy_) << kCellBits) | yaw;
   }
@@ -139,7 +144,7 @@ class ParticleClusters {
     slot_key_[slot] = k;
     slot_bin_[slot] = b;
     bin_key_[b] = k;
-    bin_weight_[b] = 0.0;
+    bin_sums_[b] = Sums{};
     parent_[b] = b;
     return b;
   }
@@ -196,8 +201,21 @@ class ParticleClusters {
   std::uint32_t stamp_ = 0;
   std::uint32_t bins_ = 0;
   std::vector<std::uint64_t> bin_key_;
-  std::vector<double> bin_weight_;
-  std::vector<double> cluster_weight_;
+  /// Weighted sums of a bin's (or a cluster's) particles.
+  struct Sums {
+    double w = 0.0, x = 0.0, y = 0.0, c = 0.0, s = 0.0;
+    Sums& operator+=(const Sums& o) noexcept {
+      w += o.w;
+      x += o.x;
+      y += o.y;
+      c += o.c;
+      s += o.s;
+      return *this;
+    }
+  };
+  std::vector<Sums> bin_sums_;
+  std::vector<Sums> cluster_sums_;
+  std::vector<std::uint32_t> root_;
   std::vector<std::uint32_t> parent_;
   std::vector<std::uint32_t> particle_bin_;
   std::size_t clusters_ = 0;
