@@ -239,9 +239,11 @@ ScanOdometry scan_odometry(const Options& o, const travkit::localization::Carmen
   ScanOdometry out;
   if (use_odom) {
     if (raw == 0) {
-      throw UnusableInput("'" + o.log_path + "': --odometry odom, but the log has no raw ODOM line (" +
-                          std::to_string(log.odometry.size()) +
-                          " ODOM lines, all stamped 0): use --odometry flaser");
+      const std::string what = log.odometry.empty() ? std::string("no ODOM line at all")
+                                                    : "its " + std::to_string(log.odometry.size()) +
+                                                          " ODOM lines are all stamped 0, copies of corrected poses";
+      throw UnusableInput("'" + o.log_path + "': --odometry odom, but the log has no raw ODOM line (" + what +
+                          "): use --odometry flaser");
     }
     for (const auto& pose : travkit::localization::raw_odometry_at_scans(log)) out.poses.push_back(pose.value_or(none));
     out.source = "raw ODOM lines at each scan's time (" + std::to_string(raw) + " raw ODOM lines; " +

@@ -62,6 +62,8 @@ travkit_cli_test(cli_floor_log_negative_noise EXIT 2 STDERR "^floor_log: --noise
                  COMMAND floor_log --simulate flat --noise-pa -1)
 travkit_cli_test(cli_amcl_log_zero_particles EXIT 2 STDERR "^amcl_log: --particles-max: '0' must be a whole number"
                  COMMAND amcl_log --log log_good.clf --map map.yaml --out poses.csv --particles-max 0)
+travkit_cli_test(cli_amcl_log_bad_odometry EXIT 2 STDERR "^amcl_log: --odometry: 'wheels' must be odom or flaser"
+                 COMMAND amcl_log --log log_good.clf --map map.yaml --out poses.csv --odometry wheels)
 travkit_cli_test(cli_amcl_log_negative_max_range EXIT 2 STDERR "^amcl_log: --max-range: '-5' must be > 0"
                  COMMAND amcl_log --log log_good.clf --map map.yaml --out poses.csv --max-range -5)
 travkit_cli_test(cli_map_from_log_zero_resolution EXIT 2
@@ -137,6 +139,9 @@ travkit_cli_test(cli_amcl_log_no_beams EXIT 1 STDERR "none of the .* updates had
                  NEEDS cli_map
                  COMMAND amcl_log --log log_good.clf --map map.yaml --out poses_no_beams.csv --max-range 0.001
                          --particles-max 500 --particles-min 100)
+# Asked for raw ODOM lines the log does not have: refused, with the way out.
+travkit_cli_test(cli_amcl_log_no_raw_odometry EXIT 1 STDERR "--odometry odom, but the log has no raw ODOM line.*--odometry flaser"
+                 NEEDS cli_map COMMAND amcl_log --log log_good.clf --map map.yaml --out poses_odom.csv --odometry odom)
 # Some lines NaN: they are skipped and said so; the RMS over the others is a number.
 travkit_cli_test(cli_amcl_log_some_nan_odometry EXIT 0
                  STDERR "^amcl_log: skipped 15 of 150 FLASER lines without a finite odometry pose .lines 10, 20,"

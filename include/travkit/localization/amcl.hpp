@@ -93,7 +93,7 @@ struct AmclUpdateStats {
   std::size_t particles = 0;         ///< particles after resampling
   std::size_t beams_used = 0;        ///< beams scored per particle
   std::size_t kld_bins = 0;          ///< histogram bins the resampled set occupied
-  std::size_t random_particles = 0;  ///< particles drawn over free space (augmented MCL)
+  std::size_t random_particles = 0;  ///< random particles drawn (augmented MCL), near the estimate or over free space
   double effective_particles = 0.0;  ///< 1 / sum w^2 before resampling
   double w_avg = 0.0;   ///< [1/m] weighted mean per-beam likelihood, exp(log p(z | x) / beams), over the particles
   double w_best = 0.0;  ///< [1/m] the best particle's per-beam likelihood: what recovery follows
@@ -125,15 +125,21 @@ struct AmclUpdateStats {
 ///    not swing by orders of magnitude with the number of beams as the
 ///    full product would. The best particle, not the weighted mean of all
 ///    (the book's w_avg): motion noise after a fast turn spreads the set
-///    and lowers the mean while the best particle still fits, and only a
-///    scan that no particle explains means the filter is lost. w_slow and
-///    w_fast follow it, and each new particle is drawn uniformly over free
-///    space with probability (p - recovery_min_p) / (1 - recovery_min_p)
-///    when p = 1 - w_fast / w_slow exceeds recovery_min_p: none while the
-///    fit only varies with the surroundings, all at a total collapse;
+///    and lowers the mean while the best particle still fits. w_slow and
+///    w_fast follow it, p = 1 - w_fast / w_slow; random particles are drawn
+///    only when p exceeds recovery_min_p while the running share of beams
+///    that pass through mapped walls at the estimate (see_through) is at
+///    least recovery_see_through: people around the robot lower the fit as
+///    much as a kidnapping does, but only a wrong pose puts beams through
+///    walls. Half of them are drawn around the estimate (a slip), the rest
+///    over free space, each the best of recovery_candidates uniform draws
+///    scored on the scan (a kidnapping);
 /// 5. resampling: the count n = clamp(KLD bound of the bins occupied by a
 ///    resample of the current size and by the random particles, min, max),
 ///    then low-variance selection of n minus the random particles.
+/// A global start (initialize_global()) spreads max_particles over free
+/// space, and the first scan after it makes each particle the best of
+/// global_start_candidates uniform draws scored on that scan.
 /// The buffers are sized for max_particles at construction; after the
 /// first scan sets the end-point buffer, an update allocates nothing.
 ///
@@ -372,9 +378,10 @@ class BasicAmcl {
                                                                      : LocalizationState::kAmbiguous;
   }
 
-  /// The share of random particles: augmented MCL's p = 1 - w_fast / w_slow
-  /// past recovery_min_p, ramped from 0 there to 1 at a total collapse:
-  /// (p - recovery_min_p) / (1 - recovery_min_p). 0 when there is no free
+  /// The share of random particles, 0 unless augmented MCL's
+  /// p = 1 - w_fast / w_slow exceeds recovery_min_p while the running
+  /// see-through share is at least recovery_see_through; then the larger of
+  /// the two ramps from 0 at their thresholds to 1. 0 when there is no free
   /// cell to draw from.
   [[nodiscard]] double recovery_probability() const noexcept {
     if (!(params_.alpha_fast > 0.0 && w_slow_ > 0.0) || free_cells_.empty()) return 0.0;
@@ -387,7 +394,9 @@ class BasicAmcl {
     // fell, or how much of the scan the map rules out at the estimate (in
     // a look-alike corridor the fit barely falls).
     const double from_fit = (p - params_.recovery_min_p) / (1.0 - params_.recovery_min_p);
-    const double from_map = (see_through_avg_ - params_.recovery_see_through) / (1.0 - params_.recovery_see_through);
+    const double from_map = params_.recovery_see_through < 1.0 ? (see_through_avg_ - params_.recovery_see_through) /
+                                                                    (1.0 - params_.recovery_see_through)
+                                                              : 0.0;
     return std::min(1.0, std::max(from_fit, from_map));
   }
 
