@@ -158,6 +158,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   LaserScan header = default_header();
   LaserScan scan;
   std::size_t rejected = 0;
+  double last_used_stamp = 0.0;  // scans older than the last one used are refused (kScanOutOfOrder)
   std::vector<travkit::localization::Particle> before;
   const auto step = [&](bool force) {
     if (force) amcl.force_update();
@@ -165,9 +166,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool ran = amcl.update(odometry, scan, T_base_sensor);
     const AmclStatus status = amcl.last_status();
     if (status == AmclStatus::kOdometryRejected || status == AmclStatus::kOdometryJump ||
-        status == AmclStatus::kScanRejected) {
+        status == AmclStatus::kScanRejected || status == AmclStatus::kScanOutOfOrder) {
       ++rejected;
     }
+    if (ran) last_used_stamp = std::max(last_used_stamp, scan.stamp);
     check(amcl.rejected_updates() == rejected);
     check(ran == (status == AmclStatus::kUpdated || status == AmclStatus::kMotionOnly));
     if (ran) {
@@ -216,7 +218,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (int k = 1; k <= 8; ++k) {
     odometry = Pose2{0.3 * k, 0.0, 0.05 * k};
     scan = simulated_scan(Pose2{0.0, 0.0, 0.0}, header);
-    scan.stamp = 1000.0 + k;
+    scan.stamp = std::max(last_used_stamp, 1000.0) + k;  // later than any scan used (or equal, near 1e308)
     if (step(false)) ++ran;
   }
   check(ran > 0);

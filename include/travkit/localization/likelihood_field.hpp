@@ -202,19 +202,32 @@ class LikelihoodField {
   }
 
   /// Whether the ray from (ox, oy) along the unit (dx, dy) [cells] meets an
-  /// obstacle cell within `length` cells. Steps by the clearance less one
-  /// cell (an obstacle cell centred c cells away has no point nearer than
-  /// c - 0.71), at least half a cell, so open space costs a few lookups.
+  /// obstacle cell within `length` cells. The ray is first clipped to the
+  /// grid (so a sensor pose far off the map costs nothing), then stepped
+  /// by the clearance less one cell (an obstacle cell centred c cells away
+  /// has no point nearer than c - 0.71), at least half a cell, so open
+  /// space costs a few lookups.
   [[nodiscard]] bool ray_hits_obstacle(double ox, double oy, double dx, double dy, double length) const noexcept {
-    bool entered = false;
-    for (double t = 0.5; t <= length;) {
+    double t0 = 0.5, t1 = length;  // from half a cell out: the sensor's own cell does not count
+    const auto clip = [&](double origin, double direction, double size) {
+      if (direction == 0.0) return origin >= 0.0 && origin < size;
+      const double a = (0.0 - origin) / direction, b = (size - origin) / direction;
+      t0 = std::max(t0, std::min(a, b));
+      t1 = std::min(t1, std::max(a, b));
+      return true;
+    };
+    if (!clip(ox, dx, double(width_)) || !clip(oy, dy, double(height_)) || !(t0 <= t1)) return false;
+    // Steps of half a cell or more across at most the grid's diagonal; the
+    // bound also stops a ray whose t no longer moves (an origin 1e300 away).
+    const int max_steps = 2 * (width_ + height_) + 4;
+    double t = t0;
+    for (int step = 0; step < max_steps && t <= t1; ++step) {
       const double gx = ox + t * dx, gy = oy + t * dy;
+      // A hair outside at the clipped ends, by rounding: nothing there.
       if (!(gx >= 0.0 && gy >= 0.0 && gx < double(width_) && gy < double(height_))) {
-        if (entered) return false;  // a ray leaves the rectangle once, for good
-        t += 1.0;
+        t += 0.5;
         continue;
       }
-      entered = true;
       const std::uint8_t clearance =
           clearance_[static_cast<std::size_t>(gy) * std::size_t(width_) + static_cast<std::size_t>(gx)];
       if (clearance == 0) return true;
