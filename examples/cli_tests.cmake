@@ -107,7 +107,7 @@ travkit_cli_test(cli_floor_log_hpa EXIT 1
 travkit_cli_test(cli_floor_log_hpa_with_flag EXIT 0 COMMAND floor_log --pressure pressure_hpa.csv --hpa)
 travkit_cli_test(cli_floor_log_pa_with_hpa_flag EXIT 1 STDERR "the file is in Pa already, drop --hpa"
                  COMMAND floor_log --pressure pressure_pa.csv --hpa)
-travkit_cli_test(cli_floor_log_milliseconds EXIT 1 STDERR "restarted the estimator: timestamps look like milliseconds"
+travkit_cli_test(cli_floor_log_milliseconds EXIT 1 STDERR "timestamps look like milliseconds since 1970"
                  COMMAND floor_log --pressure pressure_ms.csv)
 travkit_cli_test(cli_floor_log_seconds EXIT 0 COMMAND floor_log --pressure pressure_pa.csv)
 travkit_cli_test(cli_floor_log_empty EXIT 1 STDERR "^floor_log: 'pressure_empty.csv' holds no samples"
@@ -152,9 +152,10 @@ travkit_cli_test(cli_amcl_log_some_nan_odometry EXIT 0
 # AMCL on the four bundled real logs (tests/data/laser2d/), maps from their
 # corrected poses, localised with their raw odometry (docs/localization.md,
 # "On real logs"). Tracking from the first pose, seeds 1-5: the issue's
-# limits (RMS <= 0.10 m and 2 deg, no line more than 0.5 m off) on seattle
-# and freiburg-101; csail (yaw RMS 1.9-2.2 deg) and fhw (RMS 0.11 m, 1.5-3.9
-# deg) are held to what they reach now, which is short of those limits.
+# limits (RMS <= 0.10 m and 2 deg, no line more than 0.5 m off) on seattle,
+# freiburg-101 and fhw; csail's yaw (RMS 1.6-2.1 deg: a few lines whose
+# odometry misses 10-25 deg of turn between scans a metre apart) is held to
+# 2.5 deg, short of the limit.
 # Global starts settle within 30 m of travel and kidnappings (carried 5 m
 # after 100 m) are found again within 20 m, seeds 1-3 of each log.
 function(travkit_real_log_test real_log mode seed)
@@ -169,7 +170,7 @@ foreach(seed RANGE 1 5)
     travkit_real_log_test(${real_log} track ${seed} -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2 -DMAX_OFF_PERCENT=0)
   endforeach()
   travkit_real_log_test(csail track ${seed} -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2.5 -DMAX_OFF_PERCENT=0)
-  travkit_real_log_test(fhw track ${seed} -DMAX_RMS_M=0.12 -DMAX_RMS_DEG=4.5 -DMAX_OFF_PERCENT=0.5)
+  travkit_real_log_test(fhw track ${seed} -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2 -DMAX_OFF_PERCENT=0)
 endforeach()
 foreach(seed RANGE 1 3)
   foreach(real_log csail fhw freiburg-101 seattle)
@@ -177,3 +178,7 @@ foreach(seed RANGE 1 3)
     travkit_real_log_test(${real_log} kidnap ${seed} -DMAX_RECOVER_M=20)
   endforeach()
 endforeach()
+
+# The floor estimator on 1,000 seeded simulated traces across the ranges of
+# docs/floors.md ("On simulated traces"): fails when a target is missed.
+add_test(NAME floor_trace_eval COMMAND floor_trace_eval --traces 1000)

@@ -55,9 +55,12 @@ outputs
   --png FILE             pressure, filtered pressure, state and floor ids against time (paper Fig. 5)
   -h, --help             this text
 
-stdout: the header line t_start,t_end,event,from_floor,to_floor,height_m, one line per
-event (event stairs or elevator; floor ids are unique per floor, in order of discovery,
--1 when unknown; height in metres, up positive), then summary lines starting with '#'.
+stdout: the header line t_start,t_end,event,from_floor,to_floor,height_m,tentative,evidence,
+peak_speed_mps, one line per event (event stairs or elevator; floor ids are unique per floor,
+in order of discovery, -1 when unknown; height in metres, up positive; tentative 1 when the
+log ended or broke off before the new level held; evidence: what labelled the event, the
+barometer's vertical speed (speed), the accelerometer, or both; the fastest vertical speed
+over 3 s), then summary lines starting with '#', among them the state at the end of the log.
 Exit status: 0 on success; 1 when no floor could be found because no sample
 was usable (stderr names the likely cause: hPa without --hpa, timestamps in
 milliseconds, an empty file, ...), when no acceleration sample was usable,
@@ -173,7 +176,19 @@ struct Event {
   bool elevator;
   int from, to;
   double height_m;
+  bool tentative = false;
+  bool by_speed = false;          ///< the barometer's vertical speed says elevator
+  bool by_accelerometer = false;  ///< a ride of the accelerometer detector overlaps it
+  double peak_speed_mps = 0.0;
 };
+
+/// Which evidence labelled the event: "speed" (the barometer's vertical
+/// speed), "accelerometer", both, or "speed" for stairs (too slow for a ride).
+const char* evidence_of(const Event& e) {
+  if (e.by_speed && e.by_accelerometer) return "speed+accelerometer";
+  if (e.by_accelerometer) return "accelerometer";
+  return "speed";
+}
 
 /// Per-sample record for the picture.
 struct Trace {
@@ -359,6 +374,15 @@ void draw_png(const std::string& path, const Trace& tr, const std::vector<Event>
 
 // ---------------------------------------------------------------- run
 
+Event event_of(const travkit::floors::FloorTransition& t) {
+  Event e{t.t_start_s, t.t_end_s, t.kind == travkit::floors::TransitionKind::kElevator, t.from_floor, t.to_floor,
+          t.height_change_m};
+  e.tentative = t.tentative;
+  e.by_speed = e.elevator;
+  e.peak_speed_mps = t.peak_speed_mps;
+  return e;
+}
+
 int run(const Options& o) {
   std::vector<TimedValue> pressure, acc;
   if (!o.simulate.empty()) {
@@ -371,6 +395,17 @@ int run(const Options& o) {
   } else {
     pressure = read_csv(o.pressure_path, o.hpa ? 100.0 : 1.0);
     if (!o.acc_path.empty()) acc = read_csv(o.acc_path, 1.0);
+  }
+  if (o.simulate.empty()) {
+    // A clock in milliseconds (or finer) since 1970 reads as a date after
+    // the year 5000 in seconds; at 10 Hz it would pass for a logger that
+    // samples every 100 s, which the estimator bridges.
+    const double t = travkit_examples::median(times_of(pressure));
+    if (t > 1e11) {
+      const char* unit = t < 1e14 ? "milliseconds" : t < 1e17 ? "microseconds" : "nanoseconds";
+      throw UnusableInput("'" + o.pressure_path + "': timestamps look like " + unit + " since 1970 (median " +
+                          number_text(t) + ", after the year 5000 in seconds): give the time column in seconds");
+    }
   }
   if (!o.write_csv.empty()) write_csv(o.write_csv, "time_s,pressure_pa", pressure);
   if (!o.write_acc_csv.empty()) write_csv(o.write_acc_csv, "time_s,acc_z_mps2", acc);
@@ -389,10 +424,14 @@ int run(const Options& o) {
     tr.filtered.push_back(e.filtered_pa);
     tr.state.push_back(e.state);
     tr.floor.push_back(e.floor.value_or(-1));
-    if (e.transition)
-      events.push_back({e.transition->t_start_s, e.transition->t_end_s, false, e.transition->from_floor,
-                        e.transition->to_floor, e.transition->height_change_m});
+    if (e.transition) events.push_back(event_of(*e.transition));
   }
+  // The end of the log: a change of floor still being confirmed is
+  // reported (tentative) rather than lost.
+  const travkit::floors::FloorState state_at_end = estimator.state();
+  const std::optional<int> from_at_end = estimator.from_floor();
+  const auto last = estimator.finish();
+  if (last) events.push_back(event_of(*last));
   // The detector sees the pressure too, interleaved by time, so rides the
   // barometer contradicts are dropped (ElevatorDetector's cross-check).
   travkit::floors::ElevatorDetector detector;
@@ -411,14 +450,19 @@ int run(const Options& o) {
     // window has been quiet for floor_hold_s, and on a short ride it may
     // even start after the car has stopped.
     auto match = std::find_if(events.begin(), events.end(), [&](const Event& b) {
-      return !b.elevator && b.t_end >= e.ride->t_start_s && b.t_start <= e.ride->t_end_s + 30.0;
+      return !b.by_accelerometer && b.from >= 0 && b.t_end >= e.ride->t_start_s - 5.0 &&
+             b.t_start <= e.ride->t_end_s + 30.0;
     });
     if (match != events.end()) {
-      match->elevator = true;
-      match->height_m = e.ride->height_m;
+      match->elevator = match->by_accelerometer = true;
+      // The barometer's speed rule measured the same ride; without it the
+      // accelerometer's height is the better one (paper 001, Sec. V-D).
+      if (!match->by_speed) match->height_m = e.ride->height_m;
     } else {
       ++unmatched_rides;
-      events.push_back({e.ride->t_start_s, e.ride->t_end_s, true, -1, -1, e.ride->height_m});
+      Event ride{e.ride->t_start_s, e.ride->t_end_s, true, -1, -1, e.ride->height_m};
+      ride.by_accelerometer = true;
+      events.push_back(ride);
     }
   }
   std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t_start < b.t_start; });
@@ -432,11 +476,13 @@ int run(const Options& o) {
     }
   }
 
-  std::printf("t_start,t_end,event,from_floor,to_floor,height_m\n");
-  std::size_t stairs = 0;
+  std::printf("t_start,t_end,event,from_floor,to_floor,height_m,tentative,evidence,peak_speed_mps\n");
+  std::size_t stairs = 0, tentative = 0;
   for (const Event& e : events) {
     stairs += e.elevator ? 0 : 1;
-    std::printf("%.1f,%.1f,%s,%d,%d,%.2f\n", e.t_start, e.t_end, e.elevator ? "elevator" : "stairs", e.from, e.to, e.height_m);
+    tentative += e.tentative ? 1 : 0;
+    std::printf("%.1f,%.1f,%s,%d,%d,%.2f,%d,%s,%.2f\n", e.t_start, e.t_end, e.elevator ? "elevator" : "stairs", e.from,
+                e.to, e.height_m, e.tentative ? 1 : 0, evidence_of(e), e.peak_speed_mps);
   }
   const auto& st = estimator.stats();
   const auto& floors = estimator.mixture().floors();
@@ -454,6 +500,17 @@ int run(const Options& o) {
   std::printf("# events: %zu (%zu stairs, %zu elevator); %zu rides from the accelerometer (%zu without a barometric match,"
               " %zu more refused by the barometer cross-check)\n",
               events.size(), stairs, events.size() - stairs, rides, unmatched_rides, detector.stats().dropped_barometer);
+  if (state_at_end == travkit::floors::FloorState::kOnStairs && last) {
+    std::printf("# end of log: between floors (from floor %d); reported as a tentative change to floor %d\n",
+                from_at_end.value_or(-1), last->to_floor);
+  } else if (state_at_end == travkit::floors::FloorState::kOnStairs) {
+    std::printf("# end of log: off floor %d's level, but back near it: no change of floor\n", from_at_end.value_or(-1));
+  } else if (state_at_end == travkit::floors::FloorState::kUnknown) {
+    std::printf("# end of log: no level held yet since the start or the last gap\n");
+  } else {
+    std::printf("# end of log: on floor %d\n", estimator.floor().value_or(-1));
+  }
+  if (tentative > 0) std::printf("# tentative events: %zu (the data ended or broke off before the new level held)\n", tentative);
   std::printf("# floors: %zu;", floors.size());
   for (const auto& f : floors) std::printf(" %d at %+.2f m", f.id, estimator.height_above_first_m(f.id));
   std::printf(" (relative to floor 0)\n");

@@ -2,7 +2,8 @@
 // arbitrary (t, value) streams: NaN, inf, backwards or repeated times,
 // gaps, stuck values, ramps and steps, and optionally parameters from the
 // input (validate() may throw travkit::Error). Both are noexcept per
-// sample; the documented invariants of every answer are checked.
+// sample; the documented invariants of every answer, and of finish() at
+// the end of the stream, are checked.
 //
 // Input: u32 mask of FloorEstimatorParams fields and u32 mask of
 // ElevatorParams fields taken as raw doubles (in declaration order), then
@@ -28,8 +29,11 @@ using travkit::floors::is_accepted;
 travkit::floors::FloorEstimatorParams take_floor_params(travkit_fuzz::Input& in) {
   travkit::floors::FloorEstimatorParams p;
   const auto mask = in.take<std::uint32_t>();
-  double* fields[] = {&p.low_pass_cutoff_hz, &p.window_s, &p.stairs_variance_pa2, &p.floor_variance_pa2,
-                      &p.floor_hold_s, &p.min_floor_dwell_s, &p.noise_margin, &p.noise_time_constant_s,
+  double* fields[] = {&p.low_pass_cutoff_hz, &p.window_s, &p.stairs_variance_pa2, &p.min_floor_dwell_s,
+                      &p.noise_margin, &p.noise_time_constant_s, &p.fast_cutoff_hz, &p.level_band_pa,
+                      &p.level_band_sigmas, &p.departure_pa, &p.min_transition_speed_mps,
+                      &p.min_turn_height_m, &p.ride_speed_mps, &p.ride_share, &p.ride_min_height_m,
+                      &p.speed_span_s, &p.ride_stop_s, &p.stairs_stop_min_s, &p.stairs_stop_max_s,
                       &p.new_floor_mahalanobis, &p.min_floor_sigma_pa, &p.floor_learning_s,
                       &p.drift_time_constant_s, &p.max_drift_rate_pa_per_s, &p.temperature_k,
                       &p.max_history_rate_hz, &p.max_gap_s, &p.stuck_after_s, &p.min_pressure_pa,
@@ -62,6 +66,16 @@ struct Stream {
   double t, value;
 };
 
+void check_transition(const BarometricFloorEstimator& e, const travkit::floors::FloorTransition& t) {
+  using travkit_fuzz::check;
+  const auto floors = static_cast<int>(e.mixture().floors().size());
+  check(t.from_floor != t.to_floor);
+  check(t.from_floor >= 0 && t.from_floor < floors && t.to_floor >= 0 && t.to_floor < floors);
+  check(t.t_start_s <= t.t_end_s);
+  check(std::isfinite(t.height_change_m) && std::isfinite(t.peak_speed_mps) && std::isfinite(t.average_speed_mps));
+  check(!t.ended_by_gap || t.tentative);
+}
+
 void check_floor(const BarometricFloorEstimator& e, const travkit::floors::FloorEstimate& out, std::size_t updates) {
   using travkit::floors::FloorState;
   using travkit_fuzz::check;
@@ -69,10 +83,10 @@ void check_floor(const BarometricFloorEstimator& e, const travkit::floors::Floor
   check(floors.size() <= e.params().max_floors);
   check(out.floor.has_value() == (out.state == FloorState::kOnFloor));
   if (out.floor) check(*out.floor >= 0 && std::size_t(*out.floor) < floors.size());
-  if (out.transition) {
-    check(out.transition->from_floor != out.transition->to_floor);
-    check(out.floor && *out.floor == out.transition->to_floor);
-  }
+  if (out.transition) check_transition(e, *out.transition);
+  // A turn back reports the arrival and leaves again on the same sample; a
+  // long gap reports the transition it ended and restarts.
+  if (out.transition && out.state == FloorState::kOnFloor) check(out.floor && *out.floor == out.transition->to_floor);
   const auto& s = e.stats();
   check(s.accepted + s.rejected_not_finite + s.rejected_out_of_range + s.rejected_time + s.stuck == updates);
 }
@@ -146,6 +160,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   if (estimator) {
+    if (const auto last = estimator->finish()) {
+      check_transition(*estimator, *last);
+      travkit_fuzz::check(last->tentative);
+      travkit_fuzz::check(estimator->state() == travkit::floors::FloorState::kOnFloor && estimator->floor() == last->to_floor);
+    }
+    travkit_fuzz::check(!estimator->finish());
     for (int id = -1; id <= int(estimator->mixture().floors().size()); ++id) (void)estimator->height_above_first_m(id);
     (void)estimator->drift_pa();
   }

@@ -8,7 +8,7 @@
 // its owner rode an elevator from floor 1 to floor 11. Its columns include
 // created_at (ISO time, UTC) and baro_pressure [kPa].
 //
-//   tutorial_05_floors_from_pressure_csv tests/data/falcon911_phone_elevator_ssw_a_1_11.csv
+//   tutorial_05_floors_from_pressure_csv tests/data/baro/falcon911_phone_elevator_ssw_a_1_11.csv
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -50,14 +50,8 @@ int main(int argc, char** argv) {
     const std::vector<std::string> header = split_csv_line(line);
     const std::size_t time_column = column(header, "created_at"), pressure_column = column(header, "baro_pressure");
 
-    // The paper's settings are made for stairs (a 10 s window, a 0.1 Hz
-    // filter) and call a new floor about 15 s after the climb. This log ends
-    // 10 s after the ride: a 5 s window and a 0.5 Hz filter are quicker.
-    travkit::floors::FloorEstimatorParams params;
-    params.window_s = 5.0;
-    params.low_pass_cutoff_hz = 0.5;
-    params.floor_hold_s = 2.0;
-    travkit::floors::BarometricFloorEstimator estimator(params);
+    // The defaults suit phones and boards from 1 s to 1 min per sample.
+    travkit::floors::BarometricFloorEstimator estimator;
 
     std::vector<travkit::floors::FloorTransition> changes;
     double first_t_s = -1.0;
@@ -74,19 +68,25 @@ int main(int argc, char** argv) {
       const travkit::floors::FloorEstimate estimate = estimator.update(t_s, pressure_pa);
       if (estimate.transition) changes.push_back(*estimate.transition);
     }
+    // A log may end while its last change of floor is still being confirmed:
+    // finish() reports it (flagged tentative) instead of losing it.
+    if (const auto last = estimator.finish()) changes.push_back(*last);
     // Floor ids count the floors in the order they were found, from 0.
     for (const travkit::floors::FloorTransition& c : changes) {
-      std::printf("%.0f s to %.0f s: floor %d -> floor %d, %+.1f m\n", c.t_start_s - first_t_s,
-                  c.t_end_s - first_t_s, c.from_floor, c.to_floor, c.height_change_m);
+      const bool ride = c.kind == travkit::floors::TransitionKind::kElevator;
+      std::printf("%.0f s to %.0f s: floor %d -> floor %d, %+.1f m by %s at up to %.1f m/s%s\n", c.t_start_s - first_t_s,
+                  c.t_end_s - first_t_s, c.from_floor, c.to_floor, c.height_change_m, ride ? "elevator" : "stairs",
+                  c.peak_speed_mps, c.tentative ? " (tentative: the log ended first)" : "");
     }
     const travkit::floors::FloorEstimatorStats& stats = estimator.stats();
     std::printf("%zu samples accepted, %zu rejected; %zu floors found\n", stats.accepted,
                 stats.rejected_out_of_range + stats.rejected_not_finite + stats.rejected_time,
                 estimator.mixture().floors().size());
 
-    // Floors 1 to 11 are ten storeys of 3 to 5.5 m: one change, 30 to 55 m up.
-    if (changes.size() != 1 || !(changes[0].height_change_m > 30.0 && changes[0].height_change_m < 55.0)) {
-      std::fprintf(stderr, "expected one change of floor, 30 to 55 m up\n");
+    // Floors 1 to 11 are ten storeys of 3 to 5.5 m: one ride, 30 to 55 m up.
+    if (changes.size() != 1 || !(changes[0].height_change_m > 30.0 && changes[0].height_change_m < 55.0) ||
+        changes[0].kind != travkit::floors::TransitionKind::kElevator) {
+      std::fprintf(stderr, "expected one elevator ride, 30 to 55 m up\n");
       return 1;
     }
     return 0;

@@ -20,7 +20,7 @@ travkit_add_tutorial(01_pff_from_pcd ${_data}/vlp16_indoor_room.pcd)
 travkit_add_tutorial(02_pff_from_pointcloud2 ${_data}/vlp16_indoor_room.pcd)
 travkit_add_tutorial(03_grid_from_scans ${_data}/mit-csail.clf ${_out}/csail_map.yaml)
 travkit_add_tutorial(04_frontiers_on_map_file ${_data}/willow-2010-02-18-0.10.yaml)
-travkit_add_tutorial(05_floors_from_pressure_csv ${_data}/falcon911_phone_elevator_ssw_a_1_11.csv)
+travkit_add_tutorial(05_floors_from_pressure_csv ${_data}/baro/falcon911_phone_elevator_ssw_a_1_11.csv)
 travkit_add_tutorial(06_amcl_on_log ${_data}/mit-csail.clf ${_out}/csail_map.yaml)
 
 # Tutorial 6 localises on the map tutorial 3 writes.

@@ -261,11 +261,11 @@ TEST_CASE("AMCL update thresholds, initialisation and the particle set", "[local
   REQUIRE(amcl.estimate().stamp == 12.5);
   REQUIRE(amcl.last_update().beams_used == 30);  // 60 selected, every other one a hit
   REQUIRE_FALSE(amcl.update({1.1, 1.0, 0.0}, scan, Pose2{}));   // 0.1 m < 0.2 m
-  REQUIRE_FALSE(amcl.update({1.1, 1.0, 0.4}, scan, Pose2{}));   // 0.4 rad < pi / 6
-  REQUIRE(amcl.update({1.1, 1.0, 0.6}, scan, Pose2{}));         // 0.6 rad
-  REQUIRE(amcl.update({1.1, 1.25, 0.6}, scan, Pose2{}));        // 0.25 m
+  REQUIRE_FALSE(amcl.update({1.1, 1.0, 0.25}, scan, Pose2{}));  // 0.25 rad < 0.3 rad
+  REQUIRE(amcl.update({1.1, 1.0, 0.35}, scan, Pose2{}));         // 0.35 rad
+  REQUIRE(amcl.update({1.1, 1.25, 0.35}, scan, Pose2{}));        // 0.25 m
   amcl.force_update();
-  REQUIRE(amcl.update({1.1, 1.25, 0.6}, scan, Pose2{}));
+  REQUIRE(amcl.update({1.1, 1.25, 0.35}, scan, Pose2{}));
   double total = 0.0;
   for (const auto& p : amcl.particles()) total += p.weight;
   REQUIRE(total == Approx(1.0));

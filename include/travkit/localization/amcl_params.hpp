@@ -72,7 +72,12 @@ struct AmclParams {
 
   // When to update.
   double update_min_distance_m = 0.2;          ///< [m] odometry travel that triggers an update, >= 0
-  double update_min_angle_rad = kPi<double> / 6;  ///< [rad] odometry rotation that triggers an update, >= 0
+  /// [rad] odometry rotation that triggers an update, >= 0. Between updates
+  /// the pose is the last estimate moved on by odometry, and odometry is
+  /// worst in turns (wheels slip as they skid), so this bounds the yaw error
+  /// a user sees. ROS amcl's pi/6 saved CPU on the machines of its day; an
+  /// update here costs well under 1 ms.
+  double update_min_angle_rad = 0.3;
   /// [m] longest odometry travel between two filter runs that is taken as
   /// motion, > update_min_distance_m. Updates run every update_min_distance_m,
   /// so a longer increment is an odometry reset or a corrupt reading, not a

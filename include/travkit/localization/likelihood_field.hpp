@@ -24,7 +24,13 @@ namespace travkit::localization {
 struct LikelihoodFieldParams {
   double z_hit = 0.7;           ///< weight of the Gaussian around obstacles, in [0, 1]
   double z_rand = 0.3;          ///< weight of random readings, uniform over [0, max_range_m], in [0, 1]
-  double sigma_hit_m = 0.2;     ///< [m] standard deviation of the hit Gaussian, > 0
+  /// [m] standard deviation of the hit Gaussian, > 0. It stands for the
+  /// range noise of an indoor LiDAR (1-3 cm) plus how far the map's walls
+  /// may sit from where the scans put them: cell quantisation (0.05 m cells)
+  /// and the error of the poses the map was built from. 0.2 (ROS amcl)
+  /// blurs the field more than a 0.05 m map needs, which leaves the
+  /// posterior wider than the map is accurate.
+  double sigma_hit_m = 0.15;
   double max_distance_m = 2.0;  ///< [m] distance-transform cap: farther end points (and those off the map) count as this far, > 0
   double max_range_m = 30.0;    ///< [m] readings at or beyond min(this, scan.range_max) are "no return" and skipped, > 0
   int max_beams = 60;           ///< beams used per scan, spread evenly over it; 0 uses all

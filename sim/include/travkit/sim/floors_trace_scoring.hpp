@@ -27,6 +27,9 @@ struct FloorTransitionScore {
   bool ids_consistent = true;
   double max_height_error_m = 0.0;  ///< [m] over found transitions
   std::map<int, int> id_of_level;   ///< the floor id first bound to each true level
+  /// For each truth transition (in order, all of them), the index of the
+  /// event that matched it, or -1 (missed, or not asked for).
+  std::vector<int> event_of_truth;
 };
 
 struct ElevatorRideScore {
@@ -54,13 +57,16 @@ struct ElevatorRideScore {
     const auto [jt, fresh_id] = level_of_id.emplace(id, level);
     if (!fresh_id && jt->second != level) s.ids_consistent = false;
   };
-  for (const TruthTransition& t : truth) {
+  s.event_of_truth.assign(truth.size(), -1);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const TruthTransition& t = truth[i];
     if (t.kind == MoveKind::kElevator && which == FloorTruth::kStairsOnly) continue;
     ++s.truth;
     bool found = false;
     for (std::size_t k = 0; k < events.size() && !found; ++k) {
       if (used[k] || events[k].t_end_s < t.t_start_s || events[k].t_end_s > t.t_end_s + late_s) continue;
       used[k] = found = true;
+      s.event_of_truth[i] = static_cast<int>(k);
       bind(t.from_level, events[k].from_floor);
       bind(t.to_level, events[k].to_floor);
       s.max_height_error_m = std::max(s.max_height_error_m, std::abs(events[k].height_change_m - t.height_m));

@@ -1,11 +1,15 @@
 #pragma once
 // Barometer and vertical-accelerometer traces of a person moving through a
 // building (standing, walking a floor, climbing stairs with landings, riding
-// elevators), with seeded sensor noise, quantisation, timestamp jitter and
-// weather drift, and the ground truth of every change of floor.
+// elevators), with seeded sensor noise, quantisation, timestamp jitter,
+// weather drift, a hand-held phone's jitter, runs of missing samples, logs
+// cut off mid-way, and phones that deliver high-passed "linear
+// acceleration", and the ground truth of every change of floor.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "travkit/core/angles.hpp"
@@ -37,6 +41,17 @@ struct FloorsTraceSpec {
   double quantisation_pa = 1.0;       ///< [Pa] output step (0: none), >= 0
   double base_pressure_pa = 101325.0; ///< [Pa] at level 0 at t = 0
   double drift_pa_per_hour = 0.0;     ///< [Pa/h] weather: linear change of the whole building's pressure
+  /// [m] RMS height jitter of a hand-held phone (an Ornstein-Uhlenbeck
+  /// process with hand_jitter_time_s), added to the barometer's height; 0: none.
+  double hand_jitter_m = 0.0;
+  double hand_jitter_time_s = 2.0;  ///< [s] correlation time of the hand's jitter, > 0
+  /// Runs of missing barometer samples, written as NaN pressure:
+  /// {start [s], length [s]} each.
+  std::vector<std::pair<double, double>> nan_runs;
+  /// [s] the log stops here, even mid-transition (0: at the end of the
+  /// script). Truth keeps the transitions that started before it, ending
+  /// at the cut (see TruthTransition::cut).
+  double end_s = 0.0;
   double temperature_k = floors::kIndoorTemperatureK;  ///< [K] air column
 
   // Stairs: each storey is climbed in flights with flat landings between.
@@ -55,6 +70,10 @@ struct FloorsTraceSpec {
   double imu_noise_mps2 = 0.03;         ///< [m/s^2] white noise sigma
   double imu_bias_mps2 = 0.02;          ///< [m/s^2] constant bias
   bool imu_includes_gravity = true;     ///< true: readings are ~9.81 at rest
+  /// [Hz] > 0: the phone delivers "linear acceleration", gravity removed by
+  /// a first-order high-pass at this cut-off (it also takes the bias and,
+  /// partly, the ride's pulses); 0: raw acceleration.
+  double imu_high_pass_hz = 0.0;
   double step_frequency_hz = 1.8;       ///< [Hz] footsteps while walking or on stairs
   double step_amplitude_mps2 = 2.0;     ///< [m/s^2] vertical bounce of the walking gait
 
@@ -90,6 +109,14 @@ struct FloorsTraceSpec {
       throw_error("FloorsTraceSpec: drift_pa_per_hour and imu_bias_mps2 must be finite");
     if (flights_per_storey < 1 || flights_per_storey > 10)
       throw_error("FloorsTraceSpec: flights_per_storey = ", flights_per_storey, " must be in [1, 10]");
+    if (!(hand_jitter_m >= 0.0 && std::isfinite(hand_jitter_m)) || !(hand_jitter_time_s > 0.0 && std::isfinite(hand_jitter_time_s)))
+      throw_error("FloorsTraceSpec: hand_jitter_m must be >= 0 and hand_jitter_time_s > 0, both finite");
+    for (const auto& run : nan_runs)
+      if (!(std::isfinite(run.first) && run.second >= 0.0 && std::isfinite(run.second)))
+        throw_error("FloorsTraceSpec: a NaN run {", run.first, ", ", run.second, "} needs a finite start and length >= 0");
+    if (!(end_s >= 0.0 && std::isfinite(end_s))) throw_error("FloorsTraceSpec: end_s = ", end_s, " must be finite and >= 0");
+    if (!(imu_high_pass_hz >= 0.0 && imu_high_pass_hz <= 100.0))
+      throw_error("FloorsTraceSpec: imu_high_pass_hz = ", imu_high_pass_hz, " must be in [0, 100]");
     if (!(imu_rate_hz >= 0.0 && imu_rate_hz <= 10000.0))
       throw_error("FloorsTraceSpec: imu_rate_hz = ", imu_rate_hz, " must be in [0, 10000]");
   }
@@ -107,6 +134,10 @@ struct TruthTransition {
   MoveKind kind = MoveKind::kStairs;
   int from_level = 0, to_level = 0;
   double height_m = 0.0;  ///< [m] up positive
+  /// The log stopped (FloorsTraceSpec::end_s) before the transition ended:
+  /// t_end_s is the cut, height_m how far it had got, to_level the level it
+  /// was heading for.
+  bool cut = false;
 };
 
 /// A piece of the motion: flat (level >= 0), a stair flight, or a ride.
@@ -219,12 +250,45 @@ inline void build_motion(const FloorsTraceSpec& spec, FloorsTrace& trace) {
   trace.duration_s = t;
 }
 
+/// [m] height at `t_s` on the segment it falls in (the last one after the end).
+[[nodiscard]] inline double height_at(const FloorsTrace& trace, double t_s) {
+  if (trace.segments.empty()) return 0.0;
+  const auto it = std::upper_bound(trace.segments.begin(), trace.segments.end(), t_s,
+                                   [](double t, const MotionSegment& seg) { return t < seg.t1_s; });
+  const MotionSegment& s = it == trace.segments.end() ? trace.segments.back() : *it;
+  double z = s.z0_m, a = 0.0;
+  if (s.ride) {
+    detail::ride_state(s, std::clamp(t_s - s.t0_s, 0.0, s.t1_s - s.t0_s), z, a);
+  } else if (s.t1_s > s.t0_s) {
+    z = s.z0_m + (s.z1_m - s.z0_m) * std::clamp((t_s - s.t0_s) / (s.t1_s - s.t0_s), 0.0, 1.0);
+  }
+  return z;
+}
+
+/// The log stops at `end_s`: later transitions go, the one under way is cut.
+inline void cut_trace(FloorsTrace& trace, double end_s) {
+  if (!(end_s > 0.0 && end_s < trace.duration_s)) return;
+  std::vector<TruthTransition> kept;
+  for (TruthTransition t : trace.transitions) {
+    if (t.t_start_s >= end_s) continue;
+    if (t.t_end_s > end_s) {
+      t.height_m = height_at(trace, end_s) - height_at(trace, t.t_start_s);
+      t.t_end_s = end_s;
+      t.cut = true;
+    }
+    kept.push_back(t);
+  }
+  trace.transitions = std::move(kept);
+  trace.duration_s = end_s;
+}
+
 /// Simulates the script of `spec`. \throw travkit::Error when it fails validate().
 [[nodiscard]] inline FloorsTrace simulate_floors_trace(const FloorsTraceSpec& spec) {
   spec.validate();
   FloorsTrace trace;
   build_motion(spec, trace);
   if (trace.segments.empty()) return trace;
+  cut_trace(trace, spec.end_s);
   const auto sample = [&](double rate, std::uint64_t seed, auto&& value_at, std::vector<TimedValue>& out) {
     NoiseSource noise(RangeNoise::none(), seed);
     out.reserve(static_cast<std::size_t>(trace.duration_s * rate) + 2);
@@ -242,11 +306,22 @@ inline void build_motion(const FloorsTraceSpec& spec, FloorsTrace& trace) {
       out.push_back({t, value_at(t, s, z, a, noise)});
     }
   };
+  // The hand's jitter: its own stream, so traces without it draw as before.
+  NoiseSource hand(RangeNoise::none(), spec.seed + 13);
+  double jitter_m = 0.0, last_t = 0.0;
   sample(spec.pressure_rate_hz, spec.seed,
          [&](double t, const MotionSegment&, double z, double, NoiseSource& noise) {
+           if (spec.hand_jitter_m > 0.0) {
+             const double keep = std::exp(-(t - last_t) / spec.hand_jitter_time_s);
+             jitter_m = keep * jitter_m + spec.hand_jitter_m * std::sqrt(1.0 - keep * keep) * hand.standard_normal();
+             last_t = t;
+           }
            const double base = spec.base_pressure_pa + spec.drift_pa_per_hour * t / 3600.0;
-           double p = floors::pressure_at_height_pa(base, z, spec.temperature_k) + spec.pressure_noise_pa * noise.standard_normal();
+           double p = floors::pressure_at_height_pa(base, z + jitter_m, spec.temperature_k) +
+                      spec.pressure_noise_pa * noise.standard_normal();
            if (spec.quantisation_pa > 0.0) p = std::round(p / spec.quantisation_pa) * spec.quantisation_pa;
+           for (const auto& run : spec.nan_runs)
+             if (t >= run.first && t < run.first + run.second) p = std::numeric_limits<double>::quiet_NaN();
            return p;
          },
          trace.pressure);
@@ -260,6 +335,17 @@ inline void build_motion(const FloorsTraceSpec& spec, FloorsTrace& trace) {
                     (spec.imu_includes_gravity ? floors::kStandardGravity : 0.0);
            },
            trace.acc_z);
+    if (spec.imu_high_pass_hz > 0.0) {
+      // y' = x' - y / tau, exact for a held input: what phones call linear acceleration.
+      const double tau = 1.0 / (2.0 * kPi<double> * spec.imu_high_pass_hz);
+      double y = 0.0, previous = trace.acc_z.empty() ? 0.0 : trace.acc_z.front().value, previous_t = 0.0;
+      for (TimedValue& a : trace.acc_z) {
+        y = std::exp(-(a.t_s - previous_t) / tau) * (y + a.value - previous);
+        previous = a.value;
+        previous_t = a.t_s;
+        a.value = y;
+      }
+    }
   }
   return trace;
 }
