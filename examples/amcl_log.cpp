@@ -336,7 +336,7 @@ int run(const Options& o) {
   // odometry so the carry shows no motion.
   Pose2 odometry_rebase;
   Pose2 odometry_at_estimate = odometry.poses[usable.first];
-  std::size_t updates = 0, blind_updates = 0, particle_sum = 0, fewest = params.max_particles, most = 0;
+  std::size_t updates = 0, blind_updates = 0, particle_sum = 0, retried = 0, fewest = params.max_particles, most = 0;
   std::size_t kidnap_row = std::size_t(-1), kidnap_line = 0;
   std::vector<std::size_t> no_reference, no_estimate, rejected;  // FLASER line numbers
   double seconds = 0.0, travel = 0.0;
@@ -386,6 +386,7 @@ int run(const Options& o) {
       blind_updates += amcl.last_update().beams_used == 0 ? 1 : 0;
       odometry_at_estimate = odom;
       particle_sum += amcl.last_update().particles;
+      retried += amcl.last_update().motion_retried ? 1 : 0;
       fewest = std::min(fewest, amcl.last_update().particles);
       most = std::max(most, amcl.last_update().particles);
     } else if (amcl.rejected_updates() > rejected.size()) {
@@ -466,11 +467,11 @@ int run(const Options& o) {
   }
   const double n = double(scored.size());
   std::printf(
-      "amcl_log: %zu FLASER lines, %zu fed, %zu updates (%.3f ms each on average), particles %zu to %zu (mean "
-      "%.0f), %zu at the end\n"
+      "amcl_log: %zu FLASER lines, %zu fed, %zu updates (%.3f ms each on average; %zu with the motion drawn again), "
+      "particles %zu to %zu (mean %.0f), %zu at the end\n"
       "amcl_log: estimate vs the log's laser poses over %zu lines: RMS %.3f m, %.2f deg; max %.3f m; final %.3f m; "
       "%.1f%% of lines more than 0.5 m off; travel %.1f m\n",
-      lines, scored.size(), updates, updates > 0 ? 1e3 * seconds / double(updates) : 0.0, updates > 0 ? fewest : 0,
+      lines, scored.size(), updates, updates > 0 ? 1e3 * seconds / double(updates) : 0.0, retried, updates > 0 ? fewest : 0,
       most, updates > 0 ? double(particle_sum) / double(updates) : 0.0, amcl.particles().size(), scored.size(),
       std::sqrt(sum_sq / n), travkit::rad_to_deg(std::sqrt(sum_yaw_sq / n)), worst, scored.back().error_m,
       100.0 * double(off) / n, travel);

@@ -152,10 +152,7 @@ travkit_cli_test(cli_amcl_log_some_nan_odometry EXIT 0
 # AMCL on the four bundled real logs (tests/data/laser2d/), maps from their
 # corrected poses, localised with their raw odometry (docs/localization.md,
 # "On real logs"). Tracking from the first pose, seeds 1-5: the issue's
-# limits (RMS <= 0.10 m and 2 deg, no line more than 0.5 m off) on seattle,
-# freiburg-101 and fhw; csail's yaw (RMS 1.6-2.1 deg: a few lines whose
-# odometry misses 10-25 deg of turn between scans a metre apart) is held to
-# 2.5 deg, short of the limit.
+# limits (RMS <= 0.10 m and 2 deg, no line more than 0.5 m off) on every log.
 # Global starts settle within 30 m of travel and kidnappings (carried 5 m
 # after 100 m) are found again within 20 m, seeds 1-3 of each log.
 function(travkit_real_log_test real_log mode seed)
@@ -166,11 +163,9 @@ function(travkit_real_log_test real_log mode seed)
                    -DMODE=${mode} ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/real_log_check.cmake)
 endfunction()
 foreach(seed RANGE 1 5)
-  foreach(real_log seattle freiburg-101)
+  foreach(real_log csail fhw freiburg-101 seattle)
     travkit_real_log_test(${real_log} track ${seed} -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2 -DMAX_OFF_PERCENT=0)
   endforeach()
-  travkit_real_log_test(csail track ${seed} -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2.5 -DMAX_OFF_PERCENT=0)
-  travkit_real_log_test(fhw track ${seed} -DMAX_RMS_M=0.10 -DMAX_RMS_DEG=2 -DMAX_OFF_PERCENT=0)
 endforeach()
 foreach(seed RANGE 1 3)
   foreach(real_log csail fhw freiburg-101 seattle)

@@ -26,6 +26,11 @@ TEST_CASE("AMCL params validate each field by name", "[localization][amcl]") {
   REQUIRE_THROWS_WITH(changed([](AmclParams& p) { p.max_particles = (1u << 24) + 1; }).validate(),
                       Catch::Contains("max_particles"));
   REQUIRE_THROWS_WITH(changed([](AmclParams& p) { p.kld_err = 0.0; }).validate(), Catch::Contains("kld_err"));
+  REQUIRE_THROWS_WITH(changed([](AmclParams& p) { p.retry_fit_ratio = 1.5; }).validate(), Catch::Contains("retry_fit_ratio"));
+  REQUIRE_THROWS_WITH(changed([](AmclParams& p) { p.retry_noise_scale = 0.5; }).validate(),
+                      Catch::Contains("retry_noise_scale"));
+  REQUIRE_THROWS_WITH(changed([=](AmclParams& p) { p.retry_min_gain = nan; }).validate(), Catch::Contains("retry_min_gain"));
+  REQUIRE_THROWS_WITH(changed([](AmclParams& p) { p.retry_min_fit = -1.0; }).validate(), Catch::Contains("retry_min_fit"));
   REQUIRE_THROWS_WITH(changed([=](AmclParams& p) { p.kld_z = nan; }).validate(), Catch::Contains("kld_z"));
   REQUIRE_THROWS_WITH(changed([](AmclParams& p) { p.bin_xy_m = -0.5; }).validate(), Catch::Contains("bin_xy_m"));
   REQUIRE_THROWS_WITH(changed([](AmclParams& p) { p.bin_yaw_rad = 0.0; }).validate(), Catch::Contains("bin_yaw_rad"));

@@ -226,3 +226,54 @@ TEST_CASE("AMCL's global start draws its first set from the first scan", "[local
   CHECK(searched >= 8);
   CHECK(searched > uniform);
 }
+
+TEST_CASE("AMCL finds at once a 25 deg turn that the odometry did not report", "[localization][amcl][real-like]") {
+  // Scans 0.3 m apart, as on a real log that kept one scan per 0.3-1 m; at
+  // one of them the odometry reports 25 deg of turn that the robot did not
+  // make (or, alike, misses one it did): the motion model's 2-4 deg of
+  // spread cannot reach it, a second draw three times wider can.
+  const travkit::sim::SceneWithInfo office = travkit::sim::office_scene();
+  const OccupancyGrid map = amcl_test::scene_map(office);
+  const amcl_test::World world = amcl_test::scene_world(office.scene);
+  const std::vector<Pose2> truth =
+      travkit::sim::sample_path(amcl_test::random_route(map, {6.0, 3.2}, 12.0, 0.4, 3), 0.3);
+  REQUIRE(truth.size() > 30);
+  const std::size_t slip = 20;
+  const auto run = [&](double retry_fit_ratio) {
+    AmclParams params;
+    params.retry_fit_ratio = retry_fit_ratio;
+    Amcl amcl(map, params, 3);
+    amcl.initialize(truth.front(), Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal());
+    travkit::sim::NoiseSource noise(travkit::sim::RangeNoise{true, 0.02, 0.0, 0.0}, 4);
+    LaserScan scan;
+    Pose2 odometry = truth.front();
+    double error_at_slip_deg = 0.0;
+    bool retried = false;
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      if (k > 0) {
+        Pose2 increment = truth[k - 1].inverse() * truth[k];
+        if (k == slip) increment.yaw += travkit::deg_to_rad(25.0);
+        odometry = odometry * increment;
+      }
+      world.scan(truth[k], noise, scan);
+      amcl.force_update();
+      REQUIRE(amcl.update(odometry, scan, Pose2{}));
+      if (k == slip) {
+        error_at_slip_deg = std::abs(travkit::rad_to_deg(travkit::angle_difference(amcl.estimate().pose.yaw, truth[k].yaw)));
+        retried = amcl.last_update().motion_retried;
+      }
+    }
+    struct Result {
+      double error_deg;
+      bool retried;
+    };
+    return Result{error_at_slip_deg, retried};
+  };
+  const auto with = run(AmclParams{}.retry_fit_ratio);
+  const auto without = run(0.0);
+  INFO("yaw error at the slip: " << with.error_deg << " deg with the second draw, " << without.error_deg << " without");
+  CHECK(with.retried);
+  CHECK(with.error_deg < 3.0);
+  CHECK_FALSE(without.retried);
+  CHECK(without.error_deg > 5.0);
+}

@@ -107,6 +107,9 @@ struct AmclUpdateStats {
   /// when people block the view.
   double see_through = 0.0;
   double see_through_avg = 0.0;  ///< its running average (see_through_alpha), what gates recovery
+  /// The motion was drawn a second time with wider noise and that draw kept
+  /// (AmclParams::retry_fit_ratio): the odometry missed part of the motion.
+  bool motion_retried = false;
 };
 
 /// The filter. update() takes the odometry pose (the robot's base in the
@@ -114,7 +117,11 @@ struct AmclUpdateStats {
 /// when odometry moved update_min_distance_m or turned update_min_angle_rad
 /// since the last run (or after an initialise or force_update()):
 /// 1. motion: each particle moves by a noisy draw of the odometry increment;
-/// 2. sensor: log w = sum over the selected beams of log p(z) (likelihood field);
+/// 2. sensor: log w = sum over the selected beams of log p(z) (likelihood field).
+///    When the best particle fits the scan far worse than usual, the motion
+///    is drawn once more, retry_noise_scale times wider, and that draw is
+///    kept if it fits clearly better (AmclParams::retry_fit_ratio): real
+///    odometry can miss a 25 deg turn between two scans;
 /// 3. estimate: the weighted particles are clustered (ParticleClusters,
 ///    bins of the KLD sizes) and the estimate is the heaviest cluster's
 ///    weighted mean (circular mean of yaw) and covariance, so it stays on
@@ -190,6 +197,7 @@ class BasicAmcl {
     }
     particles_.reserve(params.max_particles);
     next_.reserve(params.max_particles);
+    before_move_.reserve(params.max_particles);
     log_w_.reserve(params.max_particles);
     weights_.reserve(params.max_particles);
     indices_.reserve(params.max_particles);
@@ -315,6 +323,8 @@ class BasicAmcl {
     const bool moved = std::hypot(delta.x, delta.y) >= params_.update_min_distance_m ||
                        std::abs(delta.yaw) >= params_.update_min_angle_rad;
     if (!moved && !force_) return AmclStatus::kBelowMotionThreshold;
+    const Pose2 odometry_before = odometry_last_;
+    if (params_.retry_fit_ratio > 0.0) before_move_ = particles_;  // within the reserved capacity
     move(odometry);
     last_stamp_ = scan.stamp;
     has_stamp_ = true;
@@ -326,8 +336,11 @@ class BasicAmcl {
       stats_.particles = particles_.size();
       return AmclStatus::kMotionOnly;
     }
+    const bool global_start = global_start_pending_;
     if (global_start_pending_) search_global_start();
+    const double w_slow_before = w_slow_, w_fast_before = w_fast_;
     weigh();
+    if (!global_start) retry_motion(odometry_before, odometry, w_slow_before, w_fast_before);
     compute_estimate(scan.stamp);
     stats_.see_through = double(field_.count_see_through(estimate_.pose, T_base_sensor, endpoints_,
                                                          params_.see_through_margin_m)) /
@@ -410,6 +423,41 @@ class BasicAmcl {
     }
     odometry_last_ = odometry;
     force_ = false;
+  }
+
+  /// The second, wider motion draw of AmclParams::retry_fit_ratio, from the
+  /// particles as they were before this update's motion.
+  void retry_motion(const Pose2& from, const Pose2& to, double w_slow_before, double w_fast_before) {
+    if (!(params_.retry_fit_ratio > 0.0 && w_slow_before > 0.0 && stats_.w_best < params_.retry_fit_ratio * w_slow_before))
+      return;
+    OdometryNoise wide = params_.odometry_noise;
+    const double scale2 = params_.retry_noise_scale * params_.retry_noise_scale;
+    wide.alpha1 *= scale2;
+    wide.alpha2 *= scale2;
+    wide.alpha3 *= scale2;
+    wide.alpha4 *= scale2;
+    next_ = before_move_;
+    double best = -1e300;
+    const auto draw = [&](const auto& motion) {
+      for (Particle& p : next_) {
+        p.pose = motion.sample(p.pose, rng_);
+        best = std::max(best, field_.log_likelihood(p.pose, endpoints_));
+      }
+    };
+    if (params_.motion_model == MotionModel::kDifferential) {
+      draw(DifferentialMotion(wide, from, to));
+    } else {
+      draw(OmniMotion(wide, from, to));
+    }
+    const double w_best_retry = std::exp(best / double(endpoints_.size()));
+    if (!(w_best_retry >= params_.retry_min_gain * stats_.w_best && w_best_retry >= params_.retry_min_fit * w_slow_before))
+      return;
+    particles_.swap(next_);
+    // The averages see this update once, with the draw that was kept.
+    w_slow_ = w_slow_before;
+    w_fast_ = w_fast_before;
+    weigh();
+    stats_.motion_retried = true;
   }
 
   void weigh() {
@@ -544,7 +592,7 @@ class BasicAmcl {
   int height_;
   Pose2 origin_;
   std::vector<std::uint32_t> free_cells_;
-  std::vector<Particle> particles_, next_;
+  std::vector<Particle> particles_, next_, before_move_;
   std::vector<double> log_w_, weights_;
   std::vector<std::uint32_t> indices_;
   std::vector<BeamEndpoint> endpoints_;

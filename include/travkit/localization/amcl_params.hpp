@@ -70,6 +70,21 @@ struct AmclParams {
   /// book's plain uniform draw.
   std::size_t recovery_candidates = 20;
 
+  // A second motion draw when the scan says the odometry was wrong.
+  /// When the best particle fits the scan worse than this share of its
+  /// long-term average (w_best < retry_fit_ratio w_slow), the update draws
+  /// the motion again from the same particles with retry_noise_scale times
+  /// the odometry noise (in standard deviation), and keeps that draw when
+  /// its best particle fits at least retry_min_gain times better and at
+  /// least retry_min_fit of the long-term average: a turn the wheels did not
+  /// report (25 deg between two scans of a real log) is found at once.
+  /// A crowd lowers the fit of every draw alike, so the wide draw is not
+  /// kept there. In [0, 1]; 0 never retries.
+  double retry_fit_ratio = 0.6;
+  double retry_noise_scale = 3.0;  ///< see retry_fit_ratio, in [1, 100]
+  double retry_min_gain = 1.5;     ///< see retry_fit_ratio, >= 1
+  double retry_min_fit = 0.9;      ///< see retry_fit_ratio, in [0, 10]
+
   // When to update.
   double update_min_distance_m = 0.2;          ///< [m] odometry travel that triggers an update, >= 0
   /// [rad] odometry rotation that triggers an update, >= 0. Between updates
@@ -94,6 +109,14 @@ struct AmclParams {
   void validate() const {
     using travkit::detail::throw_error;
     if (min_particles < 1) throw_error("AmclParams.min_particles = ", min_particles, " must be >= 1");
+    if (!(retry_fit_ratio >= 0.0 && retry_fit_ratio <= 1.0))
+      throw_error("AmclParams.retry_fit_ratio = ", retry_fit_ratio, " must be in [0, 1]");
+    if (!(retry_noise_scale >= 1.0 && retry_noise_scale <= 100.0))
+      throw_error("AmclParams.retry_noise_scale = ", retry_noise_scale, " must be in [1, 100]");
+    if (!(retry_min_gain >= 1.0 && std::isfinite(retry_min_gain)))
+      throw_error("AmclParams.retry_min_gain = ", retry_min_gain, " must be finite and >= 1");
+    if (!(retry_min_fit >= 0.0 && retry_min_fit <= 10.0))
+      throw_error("AmclParams.retry_min_fit = ", retry_min_fit, " must be in [0, 10]");
     if (max_particles < min_particles) {
       throw_error("AmclParams.max_particles = ", max_particles, " must be >= min_particles = ", min_particles);
     }
