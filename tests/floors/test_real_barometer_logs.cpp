@@ -123,17 +123,19 @@ TEST_CASE("real stair racer: 33 climbs of 42 floors and 33 rides down, logged ev
     CHECK(d.height_change_m == Approx(-131.0).epsilon(0.1));
     ++bottoms[d.to_floor];
   }
-  // The rest of the events are the racer's few metres between the finish
-  // and the lift lobby. Revisits mostly keep their ids; not all do: the
-  // bottom is seen for one or two samples per cycle and the top drifts with
-  // the racer's rests (docs/floors.md, "On real logs"). This holds what we
-  // reach, short of one id per level.
-  CHECK(events.size() - climbs.size() - descents.size() <= 6);
-  const auto most = [](const std::map<int, int>& m) {
-    int best = 0;
-    for (const auto& [id, n] : m) best = std::max(best, n);
-    return best;
-  };
-  CHECK(most(tops) >= 24);
-  CHECK(most(bottoms) >= 30);
+  // Every climb ends on one top floor and every ride on one bottom floor:
+  // the top-to-bottom difference of the rides varies from 1,528 to 1,563 Pa
+  // over the ten hours, and a fixed match radius took the top for a second
+  // floor 4.9 m higher, the bottom for a second floor 4.3 m higher
+  // (FloorEstimatorParams::height_scale_sigma).
+  CHECK(events.size() == climbs.size() + descents.size());
+  CHECK(tops.size() == 1);
+  CHECK(bottoms.size() == 1);
+  CHECK(estimator.mixture().floors().size() == 2);
+  // With the scale term off, the old split comes back: the test can fail.
+  travkit::floors::FloorEstimatorParams fixed_radius;
+  fixed_radius.height_scale_sigma = 0.0;
+  BarometricFloorEstimator split(fixed_radius);
+  events_of("everest_stairs.csv", split);
+  CHECK(split.mixture().floors().size() > 2);
 }

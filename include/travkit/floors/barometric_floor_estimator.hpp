@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 
 #include "travkit/floors/floor_estimate.hpp"
@@ -443,7 +444,11 @@ class BarometricFloorEstimator {
     // slow stairs.
     // Capped at the whole atmosphere, so a clock jump of centuries stays finite.
     const double drift_sigma = std::min(0.5 * params_.max_drift_rate_pa_per_s * unanchored_s, kSeaLevelPressurePa);
-    const FloorMatch match = mixture_.best_floor(mean, params_.min_floor_sigma_pa, drift_sigma * drift_sigma);
+    // The transition's own size is known only to a fraction of itself
+    // (height_scale_sigma), measured from the floor it left.
+    const double reference = from_floor_ ? mixture_[*from_floor_].mean_pa : std::numeric_limits<double>::quiet_NaN();
+    const FloorMatch match = mixture_.best_floor(mean, params_.min_floor_sigma_pa, drift_sigma * drift_sigma,
+                                                 reference, params_.height_scale_sigma);
     const bool beyond = match.id < 0 || match.mahalanobis > params_.new_floor_mahalanobis;
     const bool timed = from_floor_.has_value() && !gap_pending_ && state_ == FloorState::kOnStairs;
     const bool elsewhere = beyond || (from_floor_ && match.id != *from_floor_);
@@ -470,7 +475,11 @@ class BarometricFloorEstimator {
       // A revisit measures the drift: a Kalman step whose prior sigma is
       // the drift possible since the last fix, whose measurement sigma is the floor's.
       const double prior = drift_sigma * drift_sigma;
-      const double measured = std::max(mixture_[id].variance_pa2(), params_.min_floor_sigma_pa * params_.min_floor_sigma_pa);
+      // The scale error is the measurement's, not the drift's: a revisit
+      // after a long climb moves the offset by less.
+      const double measured =
+          FloorMixture::match_variance_pa2(mixture_[id], params_.min_floor_sigma_pa, 0.0, reference,
+                                           params_.height_scale_sigma);
       const double gain = prior / (prior + measured);
       drift_pa_ = drift_now + gain * (mean - mixture_[id].mean_pa);
       drift_ref_s_ = t_now;

@@ -38,6 +38,17 @@ struct FloorEstimatorParams {
   /// With min_floor_sigma_pa it sets the match radius, 3 * 6 = 18 Pa (1.5 m):
   /// half the smallest storey height.
   double new_floor_mahalanobis = 3.0;
+  /// The pressure difference between two floors is p g h / (R T): it
+  /// changes with the air column's temperature (1 % per 3 K), the stack
+  /// effect of a tall building, and a cheap sensor's own temperature drift
+  /// (a body-warmed board after a climb). So a floor reached by a transition
+  /// of dp is known to this fraction of dp (one sigma), added to its match
+  /// sigma: 1.5 % (a column 4-5 K off the assumed temperature) is nothing
+  /// for one storey (0.5 Pa of 36 Pa) and 2 m after a 137 m climb, where a
+  /// fixed radius split one top landing into two floors 4.9 m apart (the
+  /// everest log of tests/data/baro: its rides span 1,528 to 1,563 Pa over
+  /// ten hours). In [0, 0.2].
+  double height_scale_sigma = 0.015;
 
   // Beyond Algorithm 1: levels, plateaus and vertical speed (docs/floors.md,
   // "Departures from Algorithm 1"). Algorithm 1 knows only the 10 s window's
@@ -158,6 +169,8 @@ struct FloorEstimatorParams {
       throw_error("FloorEstimatorParams: noise_time_constant_s = ", noise_time_constant_s, " must be in [1, 3600] s");
     if (!in(new_floor_mahalanobis, 0.1, 100.0))
       throw_error("FloorEstimatorParams: new_floor_mahalanobis = ", new_floor_mahalanobis, " must be in [0.1, 100]");
+    if (!in(height_scale_sigma, 0.0, 0.2))
+      throw_error("FloorEstimatorParams: height_scale_sigma = ", height_scale_sigma, " must be in [0, 0.2]");
     if (!(fast_cutoff_hz >= low_pass_cutoff_hz && fast_cutoff_hz <= 50.0))
       throw_error("FloorEstimatorParams: fast_cutoff_hz = ", fast_cutoff_hz, " must be in [low_pass_cutoff_hz = ",
                   low_pass_cutoff_hz, ", 50]");

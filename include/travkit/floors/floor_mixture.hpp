@@ -45,15 +45,30 @@ class FloorMixture {
   /// BestFloor: the floor whose Gaussian is nearest, in Mahalanobis distance,
   /// to a window mean `mean_pa` (drift-corrected). Each sigma^2 is the floor's
   /// variance, at least `min_sigma_pa`^2, plus `extra_variance_pa2` for the
-  /// drift that may have built up since the offset was last measured.
-  [[nodiscard]] FloorMatch best_floor(double mean_pa, double min_sigma_pa, double extra_variance_pa2) const noexcept {
+  /// drift that may have built up since the offset was last measured, plus
+  /// (`scale_sigma` * its distance from `reference_pa`)^2: the pressure
+  /// difference between two floors scales with the air column's density, so
+  /// it is known only to a fraction of itself (see
+  /// FloorEstimatorParams::height_scale_sigma). `reference_pa` is the floor
+  /// the transition left; NaN (no such floor) leaves the term out.
+  [[nodiscard]] FloorMatch best_floor(double mean_pa, double min_sigma_pa, double extra_variance_pa2,
+                                      double reference_pa = std::numeric_limits<double>::quiet_NaN(),
+                                      double scale_sigma = 0.0) const noexcept {
     FloorMatch best;
     for (const FloorGaussian& floor : floors_) {
-      const double sigma2 = std::max(floor.variance_pa2(), min_sigma_pa * min_sigma_pa) + extra_variance_pa2;
+      const double sigma2 = match_variance_pa2(floor, min_sigma_pa, extra_variance_pa2, reference_pa, scale_sigma);
       const double distance = std::abs(mean_pa - floor.mean_pa) / std::sqrt(sigma2);
       if (distance < best.mahalanobis) best = {floor.id, distance};
     }
     return best;
+  }
+
+  /// [Pa^2] the variance best_floor() gives `floor`, with the same arguments.
+  [[nodiscard]] static double match_variance_pa2(const FloorGaussian& floor, double min_sigma_pa,
+                                                 double extra_variance_pa2, double reference_pa,
+                                                 double scale_sigma) noexcept {
+    const double span = std::isnan(reference_pa) ? 0.0 : scale_sigma * (floor.mean_pa - reference_pa);
+    return std::max(floor.variance_pa2(), min_sigma_pa * min_sigma_pa) + extra_variance_pa2 + span * span;
   }
 
   /// NewGM: a floor centred on `mean_pa`, seen at `t_s`. Callers check full() first.
