@@ -24,8 +24,11 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
   const travkit::pff::AngleBins bins(p.fov_deg, p.resolution_deg);
   const float inf = std::numeric_limits<float>::infinity();
   Result r;
-  std::vector<float> nearest(bins.size(), inf), crossing(bins.size(), inf);
-  std::vector<std::uint32_t> votes(bins.size(), 0);
+  std::vector<float> nearest(bins.size(), inf);
+  struct Hole {
+    float d2, z, crossing_d2;
+  };
+  std::vector<std::vector<Hole>> holes(bins.size());
   std::vector<std::vector<float>> floors(bins.size());
   const Eigen::Vector3f s = t.translation();
   for (const Eigen::Vector3f& q : cloud) {
@@ -50,7 +53,6 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
     } else {
       ++r.hole;
       if (!p.detect_holes) continue;
-      ++votes[bin];
       // The sensor stands above the scan origin: the ray's floor crossing
       // is the point scaled by h / (h - z).
       float c2 = d2;
@@ -58,21 +60,43 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
         const float k = s.z() / (s.z() - z);
         c2 = k * k * d2;
       }
-      crossing[bin] = std::min(crossing[bin], c2);
+      holes[bin].push_back({d2, z, c2});
     }
   }
   if (p.detect_holes) {
+    const double slope = std::tan(double(p.ground_slope_deg) * 3.14159265358979323846 / 180.0);
     for (std::uint32_t bin = 0; bin < bins.size(); ++bin) {
-      if (votes[bin] < p.min_hole_points) continue;
-      float border = -1.0f;
-      for (float f : floors[bin]) {
-        if (f < crossing[bin]) border = std::max(border, f);
+      if (holes[bin].empty()) continue;
+      // The floor border before every point below the band, then the
+      // points deeper than ground falling away at the slope from there.
+      const auto border_before = [&](float crossing) {
+        float border = -1.0f;
+        for (float f : floors[bin]) {
+          if (f < crossing) border = std::max(border, f);
+        }
+        return border;
+      };
+      float crossing_all = inf;
+      for (const Hole& h : holes[bin]) crossing_all = std::min(crossing_all, h.crossing_d2);
+      const float first_border = border_before(crossing_all);
+      const double from = first_border > 0.0f ? std::sqrt(double(first_border)) : 0.0;
+      std::uint32_t votes = 0, deep = 0;
+      float crossing = inf;
+      for (const Hole& h : holes[bin]) {
+        const double allowance = double(p.hole_depth_m) + std::max(0.0, std::sqrt(double(h.d2)) - from) * slope;
+        if (-double(h.z) <= allowance) continue;
+        ++votes;
+        if (-h.z > p.blind_hole_depth_m) ++deep;
+        crossing = std::min(crossing, h.crossing_d2);
       }
+      if (votes < p.min_hole_points) continue;
+      const float border = border_before(crossing);
       float wall = border;
+      if (wall < 0.0f && deep < p.min_hole_points) continue;  // no floor seen, too shallow to believe
       if (wall < 0.0f) {
         wall = p.wall_policy == travkit::pff::StairWallPolicy::kFixedDistance
                    ? p.fixed_wall_distance_m * p.fixed_wall_distance_m
-                   : crossing[bin];
+                   : crossing;
       }
       wall = std::max(wall, p.range_min_m * p.range_min_m);
       if (wall < nearest[bin]) {

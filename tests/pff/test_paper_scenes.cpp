@@ -622,7 +622,7 @@ TEST_CASE("tilt: a rolled or pitched VLP-16 levelled by its exact gravity places
       const FaceCheck raw = check_face(blind.scan(), p, 0.01);
       INFO("not levelled: worst error " << raw.worst << " m, " << raw.within << " of " << raw.beams << " beams within 1 cm");
       CHECK(blind.stats().obstacle_points + blind.stats().hole_points > filter.stats().obstacle_points);
-      CHECK(raw.worst > 0.1);
+      CHECK(raw.worst > 0.02);  // twice the tolerance: the ground slope allowance keeps walls off a floor tilted 10 deg
     }
   }
 }

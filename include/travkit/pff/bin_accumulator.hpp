@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "travkit/core/angles.hpp"
+#include "travkit/pff/frame_stats.hpp"
 #include "travkit/pff/params.hpp"
 
 namespace travkit::pff {
@@ -32,15 +34,25 @@ class BinAccumulator {
 
   /// Starts a frame; allocates only when the bin count grows or when
   /// `floor_capacity` (the frame's point count) exceeds every earlier frame's.
-  void reset(std::uint32_t bins, std::size_t floor_capacity) {
+  void reset(std::uint32_t bins, std::size_t floor_capacity, const PffParams& params) {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     nearest_d2_.assign(bins, kInf);
     winner_.assign(bins, kNoPoint);
     hole_votes_.assign(bins, 0);
+    deep_votes_.assign(bins, 0);
+    reasons_.assign(bins, WallReason::kNone);
+    hole_depth_m_ = params.hole_depth_m;
+    blind_depth_m_ = params.blind_hole_depth_m;
+    slope_ = static_cast<float>(std::tan(deg_to_rad(double(params.ground_slope_deg))));
+    reflection_tolerance_m_ = params.reflection_tolerance_m;
+    on_slope_ = 0;
+    reflections_ = 0;
     hole_crossing_d2_.assign(bins, kInf);
     border_d2_.assign(bins, -1.0f);
     floor_count_ = 0;
+    hole_count_ = 0;
     if (floor_.size() < floor_capacity) floor_.resize(floor_capacity);
+    if (hole_.size() < floor_capacity) hole_.resize(floor_capacity);
   }
 
   void add_obstacle(std::uint32_t bin, float d2, std::uint32_t index) noexcept {
@@ -50,10 +62,19 @@ class BinAccumulator {
     }
   }
 
-  /// `crossing_d2`: squared distance at which the ray to this point crosses the floor plane.
-  void add_hole(std::uint32_t bin, float crossing_d2) noexcept {
-    ++hole_votes_[bin];
-    hole_crossing_d2_[bin] = std::min(hole_crossing_d2_[bin], crossing_d2);
+  /// A point below the floor band, at height `z` (< -hole_depth_m) and
+  /// squared horizontal distance `d2`; `crossing_d2`: squared distance at
+  /// which the ray to it crosses the floor plane. Kept until the frame ends,
+  /// like floor points: whether it is a hole depends on where the floor
+  /// before it ended (place_walls). Capacity comes from reset().
+  void add_hole(std::uint32_t bin, float d2, float z, float crossing_d2) noexcept {
+    assert(hole_count_ < hole_.size() && "reset() must reserve room for every point");
+    if (hole_count_ == hole_.size()) return;
+    HolePoint& h = hole_[hole_count_++];
+    h.bin = bin;
+    h.d2 = d2;
+    h.z = z;
+    h.crossing_d2 = crossing_d2;
   }
 
   /// Floor points are kept until the frame ends: the floor border of a bin
@@ -72,10 +93,16 @@ class BinAccumulator {
     f.d2 = d2;
   }
 
+  /// What place_walls() did.
+  struct WallCounts {
+    std::uint32_t hole_bins = 0, walls = 0, at_border = 0, without_floor = 0, shallow_ignored = 0;
+  };
+
   /// Closes every bin with at least min_hole_points hole points with a
-  /// virtual wall, at the floor border when floor was seen before the hole,
-  /// else as params.wall_policy says; the wall wins the bin when it is
-  /// nearer than the bin's nearest obstacle. Returns {hole bins, wall bins}.
+  /// virtual wall at the floor border when floor was seen before the hole;
+  /// without it, only a hole deeper than blind_hole_depth_m gets a wall, as
+  /// params.wall_policy says. The wall wins the bin when it is nearer than
+  /// the bin's nearest obstacle. wall_reasons() says what each bin got.
   ///
   /// "Before the hole" means nearer than the smallest floor crossing of the
   /// rays to the bin's hole points: a ray that reaches a point below the
@@ -84,38 +111,99 @@ class BinAccumulator {
   /// the hole (the far side of a stairwell, the top of its far wall) from
   /// being taken for the border, which comparing with the hole point itself
   /// would allow.
-  std::pair<std::uint32_t, std::uint32_t> place_walls(const PffParams& params) {
+  WallCounts place_walls(const PffParams& params) {
     const auto bins = static_cast<std::uint32_t>(nearest_d2_.size());
-    std::uint32_t hole_bins = 0;
-    for (std::uint32_t b = 0; b < bins; ++b) hole_bins += hole_votes_[b] >= params.min_hole_points ? 1u : 0u;
-    if (hole_bins == 0) return {0, 0};
+    WallCounts counts;
+    if (hole_count_ == 0) return counts;
 
-    for (std::size_t k = 0; k < floor_count_; ++k) {
-      const FloorPoint& f = floor_[k];
-      if (hole_votes_[f.bin] >= params.min_hole_points && f.d2 < hole_crossing_d2_[f.bin] &&
-          f.d2 > border_d2_[f.bin]) {
-        border_d2_[f.bin] = f.d2;
-      }
+    // 1. Where the floor before each bin's holes ends, judged by every
+    //    point below the band.
+    for (std::size_t k = 0; k < hole_count_; ++k) {
+      const HolePoint& h = hole_[k];
+      hole_crossing_d2_[h.bin] = std::min(hole_crossing_d2_[h.bin], h.crossing_d2);
     }
+    find_borders(0);
+    // 2. Which of them are holes: deeper than the band by more than ground
+    //    falling away at ground_slope_deg from that border (from the
+    //    sensor's footprint when no floor was seen) could be.
+    std::fill(hole_crossing_d2_.begin(), hole_crossing_d2_.end(), std::numeric_limits<float>::infinity());
+    for (std::size_t k = 0; k < hole_count_; ++k) {
+      const HolePoint& h = hole_[k];
+      const float border = border_d2_[h.bin] > 0.0f ? std::sqrt(border_d2_[h.bin]) : 0.0f;
+      const float allowance = hole_depth_m_ + std::max(0.0f, std::sqrt(h.d2) - border) * slope_;
+      if (-h.z <= allowance) {
+        ++on_slope_;
+        continue;
+      }
+      // A shiny floor mirrors the room: a beam that glances off it and hits
+      // a chair leg comes back as a point below the floor, at the leg's
+      // horizontal distance (a mirror flips only the height). A point below
+      // the floor as far away as the bin's nearest obstacle is taken for
+      // such a reflection.
+      if (reflection_tolerance_m_ > 0.0f && nearest_d2_[h.bin] < std::numeric_limits<float>::infinity() &&
+          std::abs(std::sqrt(h.d2) - std::sqrt(nearest_d2_[h.bin])) <= reflection_tolerance_m_) {
+        ++reflections_;
+        continue;
+      }
+      ++hole_votes_[h.bin];
+      deep_votes_[h.bin] += -h.z > blind_depth_m_ ? 1u : 0u;
+      hole_crossing_d2_[h.bin] = std::min(hole_crossing_d2_[h.bin], h.crossing_d2);
+    }
+    for (std::uint32_t b = 0; b < bins; ++b) counts.hole_bins += hole_votes_[b] >= params.min_hole_points ? 1u : 0u;
+    if (counts.hole_bins == 0) return counts;
+    // 3. The border again, before the holes that remain.
+    std::fill(border_d2_.begin(), border_d2_.end(), -1.0f);
+    find_borders(params.min_hole_points);
+
     const float fixed_d2 = params.fixed_wall_distance_m * params.fixed_wall_distance_m;
     const float min_d2 = params.range_min_m * params.range_min_m;
-    std::uint32_t walls = 0;
     for (std::uint32_t b = 0; b < bins; ++b) {
       if (hole_votes_[b] < params.min_hole_points) continue;
       float wall_d2 = border_d2_[b];
+      WallReason reason = WallReason::kFloorBorder;
       if (wall_d2 < 0.0f) {
-        wall_d2 = params.wall_policy == StairWallPolicy::kFixedDistance ? fixed_d2 : hole_crossing_d2_[b];
+        if (deep_votes_[b] < params.min_hole_points) {
+          reasons_[b] = WallReason::kShallowIgnored;
+          ++counts.shallow_ignored;
+          continue;
+        }
+        const bool fixed = params.wall_policy == StairWallPolicy::kFixedDistance;
+        wall_d2 = fixed ? fixed_d2 : hole_crossing_d2_[b];
+        reason = fixed ? WallReason::kNoFloorFixed : WallReason::kNoFloorCrossing;
       }
       // A wall nearer than range_min would read as "too close" (REP-117) and be ignored by mappers.
       wall_d2 = std::max(wall_d2, min_d2);
       if (wall_d2 < nearest_d2_[b]) {
         nearest_d2_[b] = wall_d2;
         winner_[b] = kVirtualWall;
-        ++walls;
+        reasons_[b] = reason;
+        ++counts.walls;
+        counts.at_border += reason == WallReason::kFloorBorder ? 1u : 0u;
+        counts.without_floor += reason == WallReason::kFloorBorder ? 0u : 1u;
+      } else {
+        reasons_[b] = WallReason::kObstacleNearer;
       }
     }
-    return {hole_bins, walls};
+    return counts;
   }
+
+  /// The farthest floor return nearer than hole_crossing_d2_, per bin with
+  /// at least `min_votes` hole votes.
+  void find_borders(std::uint32_t min_votes) noexcept {
+    for (std::size_t k = 0; k < floor_count_; ++k) {
+      const FloorPoint& f = floor_[k];
+      if (hole_votes_[f.bin] >= min_votes && f.d2 < hole_crossing_d2_[f.bin] && f.d2 > border_d2_[f.bin]) {
+        border_d2_[f.bin] = f.d2;
+      }
+    }
+  }
+
+  /// Hole points of this frame taken for floor reflections.
+  [[nodiscard]] std::uint64_t hole_points_reflected() const noexcept { return reflections_; }
+  /// Hole points of this frame within the ground slope allowance.
+  [[nodiscard]] std::uint64_t hole_points_on_slope() const noexcept { return on_slope_; }
+  /// Per bin, what the stair rule decided in the last place_walls().
+  [[nodiscard]] const std::vector<WallReason>& wall_reasons() const noexcept { return reasons_; }
 
   [[nodiscard]] std::uint32_t size() const noexcept { return static_cast<std::uint32_t>(nearest_d2_.size()); }
   /// Squared horizontal distance of bin b's nearest point, +inf when empty [m^2].
@@ -132,9 +220,25 @@ class BinAccumulator {
   std::vector<float> nearest_d2_;
   std::vector<std::uint32_t> winner_;
   std::vector<std::uint32_t> hole_votes_;
+  std::vector<std::uint32_t> deep_votes_;  ///< hole votes deeper than blind_hole_depth_m
+  std::vector<WallReason> reasons_;
+  float hole_depth_m_ = 0.08f;
+  float blind_depth_m_ = 0.2f;
+  float slope_ = 0.0f;  ///< tan(ground_slope_deg)
+  float reflection_tolerance_m_ = 0.0f;
+  std::uint64_t reflections_ = 0;
+  std::uint64_t on_slope_ = 0;
   std::vector<float> hole_crossing_d2_;
   std::vector<float> border_d2_;
-  std::vector<FloorPoint> floor_;  ///< sized to the largest frame seen; the first floor_count_ are this frame's
+  struct HolePoint {
+    std::uint32_t bin;
+    float d2;
+    float z;
+    float crossing_d2;
+  };
+  std::vector<FloorPoint> floor_;
+  std::vector<HolePoint> hole_;  ///< like floor_: the first hole_count_ are this frame's
+  std::size_t hole_count_ = 0;  ///< sized to the largest frame seen; the first floor_count_ are this frame's
   std::size_t floor_count_ = 0;
 };
 

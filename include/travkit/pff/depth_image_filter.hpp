@@ -73,6 +73,8 @@ class DepthImageFilter {
   /// Per beam, the row-major pixel index that gave its range, or
   /// BinAccumulator::kNoPoint / kVirtualWall.
   [[nodiscard]] const std::vector<std::uint32_t>& winners() const noexcept { return accumulator_.winners(); }
+  /// Per beam, what the stair rule decided (see Filter::wall_reasons).
+  [[nodiscard]] const std::vector<WallReason>& wall_reasons() const noexcept { return accumulator_.wall_reasons(); }
   [[nodiscard]] Pose3d T_base_scan() const noexcept { return PointTransform::scan_origin_in_base(params_.T_base_sensor); }
   [[nodiscard]] const PffParams& params() const noexcept { return params_; }
 
@@ -147,7 +149,7 @@ class DepthImageFilter {
     if (n > 0 && depth == nullptr) detail::throw_error("DepthImageFilter: depth is null");
     stats_ = FrameStats{};
     stats_.input_points = n;
-    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0);
+    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0, params_);
     counts_.fill(0);
     for (std::size_t first = 0; first < n; first += kBlock) {
       accumulate_block(depth, first, std::min(kBlock, n - first), scale);
@@ -244,7 +246,7 @@ class DepthImageFilter {
       } else if (code == PointCode::kFloor) {
         accumulator_.add_floor(bin, b.d2[i]);
       } else {
-        accumulator_.add_hole(bin, floor_crossing_d2(setup.tz, b.z[i], b.d2[i]));
+        accumulator_.add_hole(bin, b.d2[i], b.z[i], floor_crossing_d2(setup.tz, b.z[i], b.d2[i]));
       }
     }
     for (const auto& h : histogram)

@@ -73,6 +73,9 @@ class Filter {
   /// Per beam, the index of the input point that gave its range, or
   /// BinAccumulator::kNoPoint / kVirtualWall.
   [[nodiscard]] const std::vector<std::uint32_t>& winners() const noexcept { return accumulator_.winners(); }
+  /// Per beam, what the stair rule decided (why a wall is there, or why a
+  /// hole got none).
+  [[nodiscard]] const std::vector<WallReason>& wall_reasons() const noexcept { return accumulator_.wall_reasons(); }
   /// The scan frame in the base frame: the sensor's footprint on the floor.
   [[nodiscard]] Pose3d T_base_scan() const noexcept { return PointTransform::scan_origin_in_base(params_.T_base_sensor); }
   /// The transform used by the last frame (sensor -> scan frame, levelled if asked).
@@ -107,7 +110,7 @@ class Filter {
     const std::size_t n = cloud_size(cloud);
     stats_ = FrameStats{};
     stats_.input_points = n;
-    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0);
+    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0, params_);
     counts_.fill(0);
     setup_ = ChunkKernel::Setup{transform_,
                                 range_min_d2(),
@@ -182,7 +185,7 @@ class Filter {
         accumulator_.add_floor(bin, a.d2[j]);
       } else {
         const float z = transform_.apply(k.x[i], k.y[i], k.z[i]).z();
-        accumulator_.add_hole(bin, floor_crossing_d2(transform_.translation().z(), z, a.d2[j]));
+        accumulator_.add_hole(bin, a.d2[j], z, floor_crossing_d2(transform_.translation().z(), z, a.d2[j]));
       }
     }
     for (std::size_t c = 0; c < std::size_t(kPointCodes); ++c) {

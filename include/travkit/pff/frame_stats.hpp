@@ -18,6 +18,17 @@ enum class PointCode : std::uint8_t {
 };
 inline constexpr int kPointCodes = 8;
 
+/// Why a bin's range is what it is, as far as the stair rule goes (one per
+/// bin, Filter::wall_reasons()).
+enum class WallReason : std::uint8_t {
+  kNone = 0,            ///< not a hole bin
+  kFloorBorder,         ///< wall at the farthest floor return before the hole
+  kNoFloorFixed,        ///< no floor before a deep hole: wall at fixed_wall_distance_m
+  kNoFloorCrossing,     ///< no floor before a deep hole: wall where its rays cross the floor plane
+  kShallowIgnored,      ///< hole bin, no floor seen before it, nothing deeper than blind_hole_depth_m: no wall
+  kObstacleNearer,      ///< a wall was due but an obstacle is nearer: the obstacle's range stands
+};
+
 
 /// What one frame did, point by point. Each input point is counted once, by
 /// the first test it fails, in this order: invalid, range, height, field of
@@ -31,8 +42,13 @@ struct FrameStats {
   std::uint64_t floor_points = 0;     ///< in the floor band
   std::uint64_t obstacle_points = 0;  ///< in the obstacle band
   std::uint64_t hole_points = 0;      ///< below the floor by more than hole_depth_m
-  std::uint32_t hole_bins = 0;        ///< bins holding at least min_hole_points hole points
+  std::uint64_t hole_points_on_slope = 0;  ///< of hole_points: within the ground slope allowance, not counted as holes
+  std::uint64_t hole_points_reflected = 0; ///< of hole_points: at the distance of their bin's nearest obstacle (a floor reflection)
+  std::uint32_t hole_bins = 0;        ///< bins holding at least min_hole_points hole points (beyond the slope allowance)
   std::uint32_t wall_bins = 0;        ///< bins whose range is a virtual wall
+  std::uint32_t walls_at_floor_border = 0;  ///< of wall_bins: at the last floor return before the hole
+  std::uint32_t walls_without_floor = 0;    ///< of wall_bins: no floor seen before a hole deeper than blind_hole_depth_m
+  std::uint32_t shallow_holes_ignored = 0;  ///< hole bins with no floor seen and no point deeper than blind_hole_depth_m
   std::uint32_t filled_bins = 0;      ///< bins with a range (obstacle or wall)
 };
 

@@ -49,6 +49,26 @@ struct PffParams {
   /// hole seen by one VLP-16 ring close a 0.4 deg bin (two 0.2 deg columns);
   /// a single stray return never does.
   std::uint32_t min_hole_points = 2;
+  /// [deg] ground that falls away this steeply is still ground: a hole
+  /// point must lie deeper than hole_depth_m + d tan(ground_slope_deg) at
+  /// horizontal distance d. Covers ramps and uneven yards up to this slope
+  /// and the far rings of a LiDAR, which meet slightly uneven ground centimetres
+  /// lower than the near ones; a step of a staircase (17 cm) at 1 m still
+  /// counts. In [0, 45).
+  float ground_slope_deg = 5.0f;
+  /// [m] without a floor return before the hole in a bin (the floor there is
+  /// nearer than the lowest ray reaches, or hidden), the depth is the only
+  /// evidence, and a height error or a slope puts real ground 10-15 cm
+  /// below the assumed floor exactly there: such a bin gets a wall only when
+  /// its hole points lie deeper than this. A stairwell in front (steps
+  /// below 0.2 m) still does. >= hole_depth_m.
+  float blind_hole_depth_m = 0.20f;
+  /// [m] a point below the floor within this of its bin's nearest obstacle
+  /// (horizontally) is taken for that obstacle's reflection in a polished
+  /// floor, not a hole: a mirror flips a point's height and keeps its
+  /// horizontal distance. A real drop's points lie on the steps before the
+  /// stairwell's far wall, so they still vote. 0 turns this off; in [0, 1].
+  float reflection_tolerance_m = 0.15f;
   /// Without floor seen before the hole, the paper puts the wall "directly
   /// in front of the robot": the safe default, since the floor crossing may
   /// lie past the real edge when the floor is hidden.
@@ -103,6 +123,13 @@ struct PffParams {
     if (!(range_min_m >= kMinRangeM && range_min_m < range_max_m) || !finite(range_max_m))
       throw_error("PffParams: range_min_m = ", range_min_m, " and range_max_m = ", range_max_m,
                   " must satisfy ", kMinRangeM, " <= range_min_m < range_max_m < inf");
+    if (!(ground_slope_deg >= 0.0f && ground_slope_deg < 45.0f))
+      throw_error("PffParams: ground_slope_deg = ", ground_slope_deg, " must be in [0, 45)");
+    if (!(blind_hole_depth_m >= hole_depth_m) || !finite(blind_hole_depth_m))
+      throw_error("PffParams: blind_hole_depth_m = ", blind_hole_depth_m, " must be finite and >= hole_depth_m = ",
+                  hole_depth_m);
+    if (!(reflection_tolerance_m >= 0.0f && reflection_tolerance_m <= 1.0f))
+      throw_error("PffParams: reflection_tolerance_m = ", reflection_tolerance_m, " must be in [0, 1]");
     if (detect_holes && min_hole_points == 0)
       throw_error("PffParams: min_hole_points = 0 must be >= 1");
     if (wall_policy == StairWallPolicy::kFixedDistance &&

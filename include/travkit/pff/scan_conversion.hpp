@@ -64,9 +64,14 @@ inline void finish_frame(const std::array<std::uint64_t, kPointCodes>& counts, B
   stats.obstacle_points = counts[std::size_t(PointCode::kObstacle)];
   stats.hole_points = counts[std::size_t(PointCode::kHole)];
   if (params.detect_holes) {
-    const auto [hole_bins, wall_bins] = accumulator.place_walls(params);
-    stats.hole_bins = hole_bins;
-    stats.wall_bins = wall_bins;
+    const BinAccumulator::WallCounts walls = accumulator.place_walls(params);
+    stats.hole_points_on_slope = accumulator.hole_points_on_slope();
+    stats.hole_points_reflected = accumulator.hole_points_reflected();
+    stats.hole_bins = walls.hole_bins;
+    stats.wall_bins = walls.walls;
+    stats.walls_at_floor_border = walls.at_border;
+    stats.walls_without_floor = walls.without_floor;
+    stats.shallow_holes_ignored = walls.shallow_ignored;
   }
   stats.filled_bins = write_laser_scan(bins, accumulator, params, stamp, scan);
 }
