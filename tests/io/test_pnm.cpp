@@ -44,6 +44,31 @@ TEST_CASE("PNM: P5 binary, 8-bit and 16-bit big-endian", "[io][pnm]") {
   REQUIRE(parse(std::string("P5 1 1 300\n") + std::string("\x01\x2c", 2)).pixels[0] == 300);
 }
 
+TEST_CASE("PNM: little-endian 16-bit P5 only when asked", "[io][pnm]") {
+  using travkit::io::ByteOrder;
+  const std::string file = std::string("P5\n2 1\n65535\n") + std::string("\x01\x02\xff\x00", 4);
+  const auto bytes = reinterpret_cast<const std::uint8_t*>(file.data());
+  REQUIRE(travkit::io::parse_pnm(bytes, file.size()).pixels == std::vector<std::uint16_t>{0x0102, 0xff00});
+  REQUIRE(travkit::io::parse_pnm(bytes, file.size(), ByteOrder::kLittleEndian).pixels ==
+          std::vector<std::uint16_t>{0x0201, 0x00ff});
+  // maxval is checked against the value as the chosen order reads it.
+  const std::string small = std::string("P5 1 1 1000\n") + std::string("\x03\x01", 2);  // LE 259, BE 769
+  const auto small_bytes = reinterpret_cast<const std::uint8_t*>(small.data());
+  REQUIRE(travkit::io::parse_pnm(small_bytes, small.size(), ByteOrder::kLittleEndian).pixels[0] == 259);
+  REQUIRE(travkit::io::parse_pnm(small_bytes, small.size()).pixels[0] == 769);
+  const std::string over = std::string("P5 1 1 1000\n") + std::string("\x01\x04", 2);  // LE 1025, BE 260
+  REQUIRE_THROWS_WITH(travkit::io::parse_pnm(reinterpret_cast<const std::uint8_t*>(over.data()), over.size(),
+                                             ByteOrder::kLittleEndian),
+                      Contains("= 1025 exceeds maxval 1000"));
+  // 8-bit and ascii images have no byte order.
+  const std::string gray8 = std::string("P5 2 1 255\n") + std::string("\x01\x02", 2);
+  REQUIRE(travkit::io::parse_pnm(reinterpret_cast<const std::uint8_t*>(gray8.data()), gray8.size(),
+                                 ByteOrder::kLittleEndian)
+              .pixels == std::vector<std::uint16_t>{1, 2});
+  std::istringstream ascii("P2 2 1 65535\n258 65280\n");
+  REQUIRE(travkit::io::read_pnm(ascii, ByteOrder::kLittleEndian).pixels == std::vector<std::uint16_t>{258, 65280});
+}
+
 TEST_CASE("PNM: write then read gives the same image", "[io][pnm]") {
   const auto encoding = GENERATE(travkit::io::PgmEncoding::kBinary, travkit::io::PgmEncoding::kAscii);
   const std::uint32_t maxval = GENERATE(1u, 255u, 256u, 65535u);
@@ -137,4 +162,13 @@ TEST_CASE("PNM: Kinect depth image back-projects onto the Kinect cloud", "[io][p
   REQUIRE(with_depth > 250000);
   REQUIRE(cloud_valid == with_depth);  // the cloud is NaN exactly where the image is 0
   REQUIRE(matches > with_depth * 99 / 100);
+
+  // Read with the wrong byte order, every sample comes back swapped.
+  const GrayImage swapped = travkit::io::read_pnm_file(kDataDir + "/kinect_grabber_depth_mm.pgm",
+                                                       travkit::io::ByteOrder::kLittleEndian);
+  REQUIRE(swapped.pixels.size() == depth.pixels.size());
+  for (std::size_t i = 0; i < depth.pixels.size(); i += 97) {
+    const std::uint16_t v = depth.pixels[i];
+    REQUIRE(swapped.pixels[i] == static_cast<std::uint16_t>((v >> 8) | (v << 8)));
+  }
 }

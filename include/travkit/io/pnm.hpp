@@ -1,7 +1,9 @@
 #pragma once
 // Greyscale netpbm images (PGM): P5 binary and P2 ascii, 8-bit (maxval
-// <= 255) and 16-bit big-endian (maxval <= 65535) samples, as depth cameras
-// and ROS map_server maps store them.
+// <= 255) and 16-bit (maxval <= 65535) samples, as depth cameras and ROS
+// map_server maps store them. 16-bit P5 samples are big-endian by the
+// netpbm rule; some recorders dump little-endian memory behind a P5
+// header instead, which the reader takes only when told (ByteOrder).
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "travkit/core/error.hpp"
+#include "travkit/io/byte_order.hpp"
 #include "travkit/io/detail/bytes.hpp"
 #include "travkit/io/detail/parse.hpp"
 
@@ -65,17 +68,21 @@ inline void check_pnm_sample(const GrayImage& image, std::size_t index, std::uin
   }
 }
 
-inline void decode_pgm_binary(const std::uint8_t* raster, std::size_t size, GrayImage& image) {
+inline void decode_pgm_binary(const std::uint8_t* raster, std::size_t size, GrayImage& image,
+                              ByteOrder order) {
   const std::size_t bytes_per_sample = image.maxval < 256 ? 1 : 2;
   const std::size_t expected = image.pixels.size() * bytes_per_sample;
   if (size < expected) {
     travkit::detail::throw_error("PNM P5 raster truncated: expected ", expected, " bytes (", image.width,
                                  " x ", image.height, " x ", bytes_per_sample, "), found ", size);
   }
+  // Netpbm stores 16-bit samples most significant byte first; kLittleEndian
+  // reads the swapped files some recorders write.
+  const std::size_t high = order == ByteOrder::kBigEndian ? 0 : 1;
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    // Netpbm stores 16-bit samples most significant byte first.
-    const std::uint32_t value =
-        bytes_per_sample == 1 ? raster[i] : (std::uint32_t(raster[2 * i]) << 8) | raster[2 * i + 1];
+    const std::uint32_t value = bytes_per_sample == 1
+                                    ? raster[i]
+                                    : (std::uint32_t(raster[2 * i + high]) << 8) | raster[2 * i + 1 - high];
     check_pnm_sample(image, i, value);
     image.pixels[i] = static_cast<std::uint16_t>(value);
   }
@@ -101,10 +108,13 @@ inline void decode_pgm_ascii(const std::uint8_t* raster, std::size_t size, GrayI
 }  // namespace detail
 
 /// Parses a P5 or P2 image held in memory. Bytes after the raster are ignored.
+/// \param order byte order of 16-bit P5 samples (maxval > 255): big-endian
+///        is the standard; 8-bit and P2 images do not depend on it.
 /// \throw travkit::Error for another magic (P1, P3, P4, P6, P7 included), a
 ///        zero width or height, maxval 0 or > 65535, width * height over
 ///        kMaxPnmPixels, a truncated raster, or a sample above maxval.
-[[nodiscard]] inline GrayImage parse_pnm(const std::uint8_t* bytes, std::size_t size) {
+[[nodiscard]] inline GrayImage parse_pnm(const std::uint8_t* bytes, std::size_t size,
+                                         ByteOrder order = ByteOrder::kBigEndian) {
   using travkit::detail::throw_error;
   if (size < 2 || bytes[0] != 'P' || (bytes[1] != '2' && bytes[1] != '5')) {
     const bool other_pnm = size >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '7';
@@ -144,7 +154,7 @@ inline void decode_pgm_ascii(const std::uint8_t* raster, std::size_t size, GrayI
   }
   image.pixels.resize(static_cast<std::size_t>(*pixels));
   if (binary) {
-    detail::decode_pgm_binary(bytes + pos, raster_size, image);
+    detail::decode_pgm_binary(bytes + pos, raster_size, image, order);
   } else {
     detail::decode_pgm_ascii(bytes + pos, raster_size, image);
   }
@@ -152,15 +162,15 @@ inline void decode_pgm_ascii(const std::uint8_t* raster, std::size_t size, GrayI
 }
 
 /// \throw travkit::Error as parse_pnm, or when the stream cannot be read.
-[[nodiscard]] inline GrayImage read_pnm(std::istream& in) {
+[[nodiscard]] inline GrayImage read_pnm(std::istream& in, ByteOrder order = ByteOrder::kBigEndian) {
   const std::vector<std::uint8_t> bytes = detail::read_stream(in, "PNM");
-  return parse_pnm(bytes.data(), bytes.size());
+  return parse_pnm(bytes.data(), bytes.size(), order);
 }
 
 /// \throw travkit::Error as parse_pnm, or naming the path it cannot open.
-[[nodiscard]] inline GrayImage read_pnm_file(const std::string& path) {
+[[nodiscard]] inline GrayImage read_pnm_file(const std::string& path, ByteOrder order = ByteOrder::kBigEndian) {
   const std::vector<std::uint8_t> bytes = detail::read_file(path, "PNM");
-  return parse_pnm(bytes.data(), bytes.size());
+  return parse_pnm(bytes.data(), bytes.size(), order);
 }
 
 /// How write_pgm stores samples.
