@@ -1,6 +1,6 @@
 # Shared by the build tree (CMakeLists.txt) and the installed package
-# (travkitConfig.cmake), so both give travkit::pcl and travkit::octomap the
-# same usage requirements.
+# (travkitConfig.cmake), so both give travkit::pcl, travkit::octomap and
+# travkit::png the same usage requirements.
 
 # travkit_find_optional(<Package> <AUTO|ON|OFF> [find_package args...])
 # OFF: not looked for. AUTO: looked for quietly. ON: required.
@@ -26,4 +26,11 @@ function(travkit_link_octomap target)
     target_link_libraries(${target} INTERFACE travkit::travkit ${OCTOMAP_LIBRARIES})
   endif()
   target_include_directories(${target} SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
+endfunction()
+
+# The PNG depth-image reader (travkit/io/png_depth.hpp) calls libpng, so a
+# program that includes it must link libpng: FindPNG's PNG::PNG (which
+# brings zlib).
+function(travkit_link_png target)
+  target_link_libraries(${target} INTERFACE travkit::travkit PNG::PNG)
 endfunction()
