@@ -11,6 +11,7 @@ import math
 import os
 import shutil
 import struct
+import zlib
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "tests", "data")
@@ -760,6 +761,133 @@ def stepper_seeds():
           + bytes([8]) + grid_bytes(16, 16) + raw + bad)
 
 
+# ---------------------------------------------------------------- raw points, PLY, PNG
+def raw_points_seed(name, spec, record_size, flags, records):
+    write("fuzz_raw_points", name, bytes([len(spec)]) + spec.encode() + struct.pack("<HB", record_size, flags) + records)
+
+
+def raw_points_seeds():
+    lines, body = split_pcd(read("vlp16_indoor_room.pcd"))
+    step = point_step(lines)
+    # x y z intensity(U1) return_type(U1) channel(U2) ...: the first 24 points as
+    # stored (32-byte records), then as five float32 (x, y, z, i, ring).
+    raw_points_seed("vlp16_24_native", "x,y,z,i:u1,_:1,ring:u2", 32, 0, body[:24 * step])
+    five = b""
+    for p in range(24):
+        x, y, z, intensity, _, ring = struct.unpack_from("<fffBBH", body, p * step)
+        five += f32(x, y, z, float(intensity), float(ring))
+    raw_points_seed("vlp16_24_five_float", "x,y,z,i,ring", 0, 0, five)
+    raw_points_seed("five_float_as_16_bytes", "x,y,z,i", 0, 0, five[:100])
+    big = b"".join(struct.pack(">dddhI", 1.5 * k, -2.0 * k, 0.25 * k, -k, 7 * k) for k in range(6))
+    raw_points_seed("f8_big_endian", "x:f8,y:f8,z:float64,t:i2,n:u4", 0, 1, big)
+    raw_points_seed("padding_stride", "x:f4,y:f4,z:f4,_:4,ring:u2", 24, 0, bytes(24 * 5))
+    raw_points_seed("nan_inf", "x,y,z", 0, 0, f32(math.nan, math.inf, -math.inf, 0.0, -0.0, 1e-45))
+    raw_points_seed("bad_spec", "x,y,,z:f2", 0, 0, bytes(12))
+
+
+def ply_seeds():
+    lines, body = split_pcd(read("vlp16_indoor_room.pcd"))
+    step = point_step(lines)
+    points = [struct.unpack_from("<fffBBH", body, p * step) for p in range(32)]
+    header = ("element vertex %d\nproperty float x\nproperty float y\nproperty float z\n"
+              "property uchar intensity\nproperty ushort ring\n" % len(points))
+    face = "element face 1\nproperty list uchar int vertex_indices\n"
+    text = "ply\nformat ascii 1.0\ncomment VLP-16 head\n" + header + face + "end_header\n"
+    text += "".join("%r %r %r %d %d\n" % (x, y, z, i, ring) for x, y, z, i, _, ring in points) + "3 0 1 2\n"
+    write("fuzz_ply", "vlp16_32_ascii.ply", text.encode())
+    for order, fmt in (("<", "binary_little_endian"), (">", "binary_big_endian")):
+        data = b"".join(struct.pack(order + "fffBH", x, y, z, i, ring) for x, y, z, i, _, ring in points)
+        data += struct.pack(order + "B3i", 3, 0, 1, 2)
+        write("fuzz_ply", "vlp16_32_%s.ply" % fmt, ("ply\nformat %s 1.0\n" % fmt + header + face + "end_header\n").encode() + data)
+    types = ["char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+             "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"]
+    all_types = ("ply\nformat ascii 1.0\nelement camera 1\nproperty float fx\nelement vertex 2\n" +
+                 "".join("property %s p%d\n" % (t, k) for k, t in enumerate(types)) +
+                 "property double x\nproperty double y\nproperty double z\nend_header\n525\n" +
+                 " ".join(["-1"] + ["1"] * 15 + ["nan", "inf", "-inf"]) + "\n" +
+                 " ".join(["0"] * 16 + ["1e308", "-1e-308", "0"]) + "\n")
+    write("fuzz_ply", "all_types_ascii.ply", all_types.encode())
+    write("fuzz_ply", "list_in_vertex.ply", b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+          b"property list uchar float n\nend_header\n1 2 3 4\n")
+    write("fuzz_ply", "huge_count.ply", b"ply\nformat binary_little_endian 1.0\nelement vertex 4294967296\n"
+          b"property float x\nproperty float y\nproperty float z\nend_header\n" + bytes(12))
+
+
+def png_chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff)
+
+
+def png_file(width, height, bit_depth, color_type, raw_rows, interlace=0, extra=b""):
+    """A PNG of already-filtered scanlines (each led by its filter byte)."""
+    ihdr = struct.pack(">IIBBBBB", width, height, bit_depth, color_type, 0, 0, interlace)
+    return (b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", ihdr) + extra +
+            png_chunk(b"IDAT", zlib.compress(raw_rows, 9)) + png_chunk(b"IEND", b""))
+
+
+def decode_png_gray16(data):
+    """Samples of a non-interlaced 16-bit grey PNG, decoded by hand (filters 0-4)."""
+    pos, idat = 8, b""
+    while pos < len(data):
+        (n,) = struct.unpack_from(">I", data, pos)
+        kind, body = data[pos + 4:pos + 8], data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            width, height = struct.unpack_from(">II", body)
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw, stride, rows, prev = zlib.decompress(idat), width * 2, [], bytearray(width * 2)
+    for r in range(height):
+        kind, line = raw[r * (stride + 1)], bytearray(raw[r * (stride + 1) + 1:(r + 1) * (stride + 1)])
+        for i in range(stride):
+            a, b, c = (line[i - 2] if i >= 2 else 0), prev[i], (prev[i - 2] if i >= 2 else 0)
+            if kind == 1:
+                line[i] = (line[i] + a) & 255
+            elif kind == 2:
+                line[i] = (line[i] + b) & 255
+            elif kind == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(struct.unpack(">%dH" % width, bytes(line)))
+        prev = line
+    return rows
+
+
+def gray16_rows(samples):
+    return b"".join(b"\0" + struct.pack(">%dH" % len(row), *row) for row in samples)
+
+
+def adam7_gray16(samples):
+    """Adam7 passes of 16-bit grey samples, filter 0."""
+    passes = ((0, 0, 8, 8), (4, 0, 8, 8), (0, 4, 4, 8), (2, 0, 4, 4), (0, 2, 2, 4), (1, 0, 2, 2), (0, 1, 1, 2))
+    out = b""
+    for x0, y0, dx, dy in passes:
+        rows = [row[x0::dx] for row in samples[y0::dy]]
+        if rows and rows[0]:
+            out += gray16_rows(rows)
+    return out
+
+
+def png_seeds():
+    depth = decode_png_gray16(read("kinect2_stairs_frontal_depth.png"))
+    crop = [row[240:272] for row in depth[200:224]]  # 32 x 24 around the image centre, in mm
+    write("fuzz_png_depth", "kinect2_stairs_32x24_u16.png", png_file(32, 24, 16, 0, gray16_rows(crop)))
+    small = [row[:9] for row in crop[:7]]
+    write("fuzz_png_depth", "kinect2_stairs_9x7_adam7.png", png_file(9, 7, 16, 0, adam7_gray16(small), interlace=1))
+    gray8 = b"".join(b"\0" + bytes(min(255, v // 16) for v in row) for row in crop[:8])
+    write("fuzz_png_depth", "gray8_32x8_gamma.png",
+          png_file(32, 8, 8, 0, gray8, extra=png_chunk(b"gAMA", struct.pack(">I", 45455))))
+    write("fuzz_png_depth", "gray1_13x3.png", png_file(13, 3, 1, 0, b"\0\xa5\x50\0\x5a\xa8\0\xff\xf8"))
+    write("fuzz_png_depth", "rgb8_2x2.png", png_file(2, 2, 8, 2, b"\0" + bytes(6) + b"\0" + bytes(6)))
+    write("fuzz_png_depth", "palette_2x2.png",
+          png_file(2, 2, 1, 3, b"\0\x40\0\x80", extra=png_chunk(b"PLTE", bytes(6))))
+    write("fuzz_png_depth", "gray_alpha_2x1.png", png_file(2, 1, 8, 4, b"\0\1\2\3\4"))
+    write("fuzz_png_depth", "header_claims_8000x8000.png",
+          png_file(8000, 8000, 16, 0, b""))
+
+
 def main():
     if os.path.isdir(OUT):
         shutil.rmtree(OUT)
@@ -777,6 +905,9 @@ def main():
     ekf_seeds()
     hybrid_seeds()
     stepper_seeds()
+    raw_points_seeds()
+    ply_seeds()
+    png_seeds()
     total_files = total_bytes = 0
     for target in sorted(os.listdir(OUT)):
         files = os.listdir(os.path.join(OUT, target))
