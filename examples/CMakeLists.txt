@@ -22,6 +22,12 @@ endfunction()
 
 travkit_add_example(render_scenes render_scenes.cpp SIM)
 travkit_add_example(pff_scan pff_scan.cpp)
+# pff_scan reads 16-bit PNG depth images (travkit/io/png_depth.hpp).
+if(TARGET travkit::png)
+  target_link_libraries(pff_scan PRIVATE travkit::png)
+else()
+  target_link_libraries(pff_scan PRIVATE PNG::PNG)
+endif()
 travkit_add_example(simulate_cloud simulate_cloud.cpp SIM)
 travkit_add_example(table4 table4.cpp SIM)
 travkit_add_example(sales_floor_layers sales_floor_layers.cpp SIM)

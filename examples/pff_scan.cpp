@@ -27,6 +27,11 @@
 #include "input_checks.hpp"
 #include "png_writer.hpp"
 #include "travkit/io/pcd.hpp"
+#include "travkit/io/ply.hpp"
+#include "travkit/io/png_depth.hpp"
+#include "travkit/io/pnm.hpp"
+#include "travkit/io/raw_points.hpp"
+#include "travkit/pff/floor_calibration.hpp"
 #include "travkit/pff/pff.hpp"
 #include "travkit/sensors/depth_camera.hpp"
 #include "travkit/viz/viz.hpp"
@@ -46,16 +51,31 @@ prints what each stage kept, the resulting laser scan and how long
 process() took (median over --runs runs).
 
 input
-  --input FILE               the cloud (required): a PCD file (ascii, binary or
-                             binary_compressed) or a KITTI .bin (float32 x y z intensity)
-  --format pcd|kitti         file format (default: from the extension, .pcd or .bin)
+  --input FILE               the cloud: a PCD file (ascii, binary or binary_compressed),
+                             a PLY file (ascii or binary), a KITTI .bin (float32 x y z
+                             intensity) or raw records (--format bin --fields ...)
+  --format pcd|ply|kitti|bin file format (default: from the extension, .pcd, .ply or .bin)
+  --fields SPEC              raw records' layout for --format bin: names in record order,
+                             each float32 unless typed (name:f4|f8|u1|i1|u2|i2|u4|i4), _:N
+                             for N padding bytes; x, y and z required (e.g. x,y,z,i,ring)
+  --record-bytes N           raw record size when larger than the fields (a stride)
+  --depth FILE               a depth image instead of a cloud: 16-bit PNG or PGM (P5),
+                             filtered by DepthImageFilter in the camera's optical frame
+  --fx, --fy, --cx, --cy PX  the depth camera's intrinsics (required with --depth) [px]
+  --depth-scale S            metres per depth unit (default 0.001: millimetres; 0.0002 for
+                             TUM's value/5000)
+  --depth-min M, --depth-max M  valid depths (default 0.1 and 10) [m]
+  --pgm-little-endian        a 16-bit PGM written low byte first (not the standard order)
 sensor mounting (the cloud's frame -> the base frame, z = 0 on the floor)
   --sensor-height M          h_f > 0, the sensor's height above the floor [m] (default 0.40)
   --pitch-deg D              the sensor is tilted nose-down by D degrees (default 0)
   --rotate-optical           the cloud is in a camera optical frame (z forward, x right,
                              y down), as depth cameras write it
   --gravity GX,GY,GZ         accelerometer reading at rest in the cloud's frame (any
-                             unit, pointing up): levels the cloud; replaces --pitch-deg
+                             unit, pointing up): levels the cloud; replaces --pitch-deg;
+                             with --auto-floor it guides the floor search instead
+  --auto-floor               find the floor in the data (RANSAC plane fit) and take the
+                             sensor's height, roll and pitch from it; prints what it found
 filter
   --h-r M                    robot height h_r > 0: higher points are dropped [m] (default 0.40)
   --min-obstacle-height M    ground clearance, from the floor tolerance (0.03) to h_r: lower
@@ -64,6 +84,18 @@ filter
                              (default 360)
   --res-deg D                angle-bin width R in (0, theta] [deg] (default 0.4)
   --no-stairs                no hole detection, no virtual walls (detect_holes = false)
+  --range-min M, --range-max M  horizontal distances kept (default 0.05 and 30) [m]
+stair rule (see docs/pff.md)
+  --hole-depth M             points deeper than this below the floor may be holes (0.08) [m]
+  --ground-slope-deg D       ground falling away this steeply from the last floor return is
+                             ground, not a hole (5) [deg]
+  --blind-hole-depth M       with no floor return before a hole, only holes deeper than this
+                             get a wall (0.20) [m]
+  --paper-stair-rule         paper 000's rule: every point below the band votes and a wall
+                             needs no floor before it (ground slope 0, blind depth = hole
+                             depth, rays in the blind zone vote)
+  --wall-policy fixed|crossing  wall of a hole with no floor before it: at
+                             --fixed-wall-distance (default 0.5 m) or where its rays cross the floor
   --no-return inf|nan|max+1  range of a beam that saw nothing (default inf)
 outputs
   --csv FILE                 the scan: header angle_rad,range_m, one row per beam
@@ -79,7 +111,8 @@ Exit status: 0 on success; 1 when the cloud holds no point or the filter
 dropped every point (stderr names the likely cause: millimetres, a camera
 frame without --rotate-optical, ...), or an output file cannot be written;
 2 for bad arguments, invalid parameters or an unreadable or malformed input
-file (a .bin whose size or contents do not fit float32 x y z intensity).
+file (a .bin whose size or contents do not fit float32 x y z intensity, or
+the --fields record).
 )";
 
 // ---------------------------------------------------------------- arguments
@@ -92,7 +125,7 @@ using travkit_examples::parse_positive;
 using travkit_examples::UnusableInput;
 using travkit_examples::UsageError;
 
-enum class Format { kAuto, kPcd, kKitti };
+enum class Format { kAuto, kPcd, kKitti, kBin, kPly };
 
 struct Options {
   std::string input;
@@ -114,6 +147,23 @@ struct Options {
   int runs = 20;
   bool summary = false;
   bool help = false;
+  // Raw .bin records (--format bin).
+  std::string fields;
+  std::uint32_t record_bytes = 0;
+  // Depth images (--depth).
+  std::string depth_path;
+  std::optional<float> fx, fy, cx, cy;
+  float depth_scale = 0.001f;
+  float depth_min_m = 0.1f;
+  float depth_max_m = 10.0f;
+  bool pgm_little_endian = false;
+  // The floor from the data.
+  bool auto_floor = false;
+  bool paper_stair_rule = false;
+  // Stair rule and ranges; unset keeps PffParams' defaults.
+  std::optional<float> hole_depth_m, ground_slope_deg, blind_hole_depth_m;
+  std::optional<float> fixed_wall_distance_m, range_min_m, range_max_m;
+  std::optional<travkit::pff::StairWallPolicy> wall_policy;
 };
 
 travkit::pff::NoReturn parse_no_return(const std::string& text) {
@@ -131,6 +181,12 @@ bool apply_switch(Options& o, const std::string& flag) {
     o.rotate_optical = true;
   } else if (flag == "--summary") {
     o.summary = true;
+  } else if (flag == "--auto-floor") {
+    o.auto_floor = true;
+  } else if (flag == "--paper-stair-rule") {
+    o.paper_stair_rule = true;
+  } else if (flag == "--pgm-little-endian") {
+    o.pgm_little_endian = true;
   } else if (flag == "--help" || flag == "-h") {
     o.help = true;
   } else {
@@ -139,10 +195,14 @@ bool apply_switch(Options& o, const std::string& flag) {
   return true;
 }
 
-constexpr std::array<const char*, 15> kValueFlags = {
-    "--input",   "--format",  "--h-r", "--sensor-height", "--min-obstacle-height",
-    "--fov-deg", "--res-deg", "--pitch-deg", "--gravity", "--no-return",
-    "--csv",     "--png",     "--area", "--pixel-m", "--runs"};
+constexpr std::array<const char*, 32> kValueFlags = {
+    "--input",       "--format",       "--h-r",        "--sensor-height", "--min-obstacle-height",
+    "--fov-deg",     "--res-deg",      "--pitch-deg",  "--gravity",       "--no-return",
+    "--csv",         "--png",          "--area",       "--pixel-m",       "--runs",
+    "--fields",      "--record-bytes", "--depth",      "--fx",            "--fy",
+    "--cx",          "--cy",           "--depth-scale", "--depth-min",    "--depth-max",
+    "--hole-depth",  "--ground-slope-deg", "--blind-hole-depth", "--wall-policy",
+    "--fixed-wall-distance", "--range-min", "--range-max"};
 
 bool takes_value(const std::string& flag) {
   return std::find(kValueFlags.begin(), kValueFlags.end(), flag) != kValueFlags.end();
@@ -152,8 +212,53 @@ void apply_value(Options& o, const std::string& flag, const std::string& v) {
   if (flag == "--input") {
     o.input = v;
   } else if (flag == "--format") {
-    if (v != "pcd" && v != "kitti") throw UsageError("--format: '" + v + "' must be pcd or kitti");
-    o.format = v == "pcd" ? Format::kPcd : Format::kKitti;
+    if (v == "pcd") {
+      o.format = Format::kPcd;
+    } else if (v == "kitti") {
+      o.format = Format::kKitti;
+    } else if (v == "bin") {
+      o.format = Format::kBin;
+    } else if (v == "ply") {
+      o.format = Format::kPly;
+    } else {
+      throw UsageError("--format: '" + v + "' must be pcd, ply, kitti or bin");
+    }
+  } else if (flag == "--fields") {
+    o.fields = v;
+  } else if (flag == "--record-bytes") {
+    o.record_bytes = static_cast<std::uint32_t>(travkit_examples::parse_count(flag, v, 1, 65536));
+  } else if (flag == "--depth") {
+    o.depth_path = v;
+  } else if (flag == "--fx") {
+    o.fx = parse_positive(flag, v);
+  } else if (flag == "--fy") {
+    o.fy = parse_positive(flag, v);
+  } else if (flag == "--cx") {
+    o.cx = parse_float(flag, v);
+  } else if (flag == "--cy") {
+    o.cy = parse_float(flag, v);
+  } else if (flag == "--depth-scale") {
+    o.depth_scale = parse_positive(flag, v);
+  } else if (flag == "--depth-min") {
+    o.depth_min_m = parse_non_negative(flag, v);
+  } else if (flag == "--depth-max") {
+    o.depth_max_m = parse_positive(flag, v);
+  } else if (flag == "--hole-depth") {
+    o.hole_depth_m = parse_non_negative(flag, v);
+  } else if (flag == "--ground-slope-deg") {
+    o.ground_slope_deg = parse_non_negative(flag, v);
+  } else if (flag == "--blind-hole-depth") {
+    o.blind_hole_depth_m = parse_non_negative(flag, v);
+  } else if (flag == "--wall-policy") {
+    if (v != "fixed" && v != "crossing") throw UsageError("--wall-policy: '" + v + "' must be fixed or crossing");
+    o.wall_policy = v == "fixed" ? travkit::pff::StairWallPolicy::kFixedDistance
+                                 : travkit::pff::StairWallPolicy::kAtFloorCrossing;
+  } else if (flag == "--fixed-wall-distance") {
+    o.fixed_wall_distance_m = parse_positive(flag, v);
+  } else if (flag == "--range-min") {
+    o.range_min_m = parse_positive(flag, v);
+  } else if (flag == "--range-max") {
+    o.range_max_m = parse_positive(flag, v);
   } else if (flag == "--h-r") {
     o.robot_height_m = parse_positive(flag, v);
   } else if (flag == "--sensor-height") {
@@ -196,7 +301,16 @@ Options parse_args(int argc, char** argv) {
       argc, argv, [&](const std::string& flag) { return apply_switch(o, flag); }, takes_value,
       [&](const std::string& flag, const std::string& value) { apply_value(o, flag, value); });
   if (o.help) return o;
-  if (o.input.empty()) throw UsageError("--input FILE is required (see --help)");
+  if (o.input.empty() == o.depth_path.empty())
+    throw UsageError("exactly one of --input FILE (a cloud) and --depth FILE (a depth image) is required (see --help)");
+  if (!o.depth_path.empty() && !(o.fx && o.fy && o.cx && o.cy))
+    throw UsageError("--depth needs the intrinsics --fx, --fy, --cx and --cy [px]");
+  if (o.depth_path.empty() && (o.fx || o.fy || o.cx || o.cy))
+    throw UsageError("--fx, --fy, --cx and --cy go with --depth");
+  if (o.format == Format::kBin && o.fields.empty())
+    throw UsageError("--format bin needs --fields (e.g. x,y,z,i,ring or x:f4,y:f4,z:f4,_:4,ring:u2): a raw file "
+                     "does not say its layout, and its size cannot tell layouts apart");
+  if (!o.fields.empty() && o.format != Format::kBin) throw UsageError("--fields goes with --format bin");
   // The flags that bound each other, named here rather than by PffParams' fields.
   if (o.resolution_deg > o.fov_deg) {
     throw UsageError("--res-deg: " + travkit_examples::number_text(double(o.resolution_deg)) +
@@ -223,6 +337,8 @@ struct LoadedCloud {
   Format format = Format::kPcd;
   travkit::io::PcdCloud pcd;  // kept alive: the view points into it
   std::vector<KittiPoint> kitti;
+  travkit::io::RawPointCloud raw;
+  travkit::io::PlyCloud ply;
 };
 
 std::string base_name(const std::string& path) {
@@ -233,8 +349,9 @@ std::string base_name(const std::string& path) {
 Format resolve_format(const Options& o) {
   if (o.format != Format::kAuto) return o.format;
   if (ends_with(o.input, ".pcd")) return Format::kPcd;
+  if (ends_with(o.input, ".ply")) return Format::kPly;
   if (ends_with(o.input, ".bin")) return Format::kKitti;
-  throw UsageError("cannot tell the format of '" + o.input + "' from its extension: use --format pcd|kitti");
+  throw UsageError("cannot tell the format of '" + o.input + "' from its extension: use --format pcd|ply|kitti|bin");
 }
 
 float load_le_float(const unsigned char* bytes) {
@@ -301,6 +418,11 @@ LoadedCloud load(const Options& o) {
   if (cloud.format == Format::kPcd) {
     cloud.pcd = travkit::io::read_pcd_file(o.input);
     (void)cloud.pcd.view();  // checks now that x, y, z are there, before any timing
+  } else if (cloud.format == Format::kBin) {
+    cloud.raw = travkit::io::read_raw_points_file(o.input, travkit::io::parse_raw_layout(o.fields, o.record_bytes));
+  } else if (cloud.format == Format::kPly) {
+    cloud.ply = travkit::io::read_ply_file(o.input);
+    (void)cloud.ply.view();
   } else {
     cloud.kitti = read_kitti(o.input);
   }
@@ -312,6 +434,10 @@ template <class F>
 void with_cloud(const LoadedCloud& cloud, F&& f) {
   if (cloud.format == Format::kPcd) {
     f(cloud.pcd.view());
+  } else if (cloud.format == Format::kBin) {
+    f(cloud.raw.view());
+  } else if (cloud.format == Format::kPly) {
+    f(cloud.ply.view());
   } else {
     f(cloud.kitti);
   }
@@ -332,6 +458,18 @@ travkit::pff::PffParams make_params(const Options& o) {
   p.resolution_deg = o.resolution_deg;
   p.detect_holes = o.stairs;
   p.no_return = o.no_return;
+  if (o.hole_depth_m) p.hole_depth_m = *o.hole_depth_m;
+  if (o.ground_slope_deg) p.ground_slope_deg = *o.ground_slope_deg;
+  if (o.blind_hole_depth_m) p.blind_hole_depth_m = *o.blind_hole_depth_m;
+  if (o.wall_policy) p.wall_policy = *o.wall_policy;
+  if (o.fixed_wall_distance_m) p.fixed_wall_distance_m = *o.fixed_wall_distance_m;
+  if (o.range_min_m) p.range_min_m = *o.range_min_m;
+  if (o.range_max_m) p.range_max_m = *o.range_max_m;
+  if (o.paper_stair_rule) {
+    p.ground_slope_deg = 0.0f;
+    p.blind_hole_depth_m = p.hole_depth_m;
+    p.skip_blind_zone_rays = false;
+  }
   return p;
 }
 
@@ -340,21 +478,35 @@ struct Timing {
   double min_ms = 0.0;
 };
 
-template <class Cloud>
-Timing time_process(Filter& filter, const Cloud& cloud, const Options& o) {
+/// The gravity vector process() levels with: none once --auto-floor has
+/// levelled the mounting from the floor itself (the IMU only guided the fit).
+std::optional<Eigen::Vector3f> levelling_gravity(const Options& o) {
+  return o.auto_floor ? std::nullopt : o.gravity;
+}
+
+template <class Process>
+Timing time_runs(const Options& o, Process&& process) {
   std::vector<double> ms;
   for (int run = 0; run < o.runs; ++run) {
     const auto start = std::chrono::steady_clock::now();
-    if (o.gravity) {
-      filter.process(cloud, 0.0, *o.gravity);
-    } else {
-      filter.process(cloud, 0.0);
-    }
+    process();
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(ms.begin(), ms.end());
   const std::size_t n = ms.size();
   return {n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]), ms.front()};
+}
+
+template <class Cloud>
+Timing time_process(Filter& filter, const Cloud& cloud, const Options& o) {
+  const std::optional<Eigen::Vector3f> gravity = levelling_gravity(o);
+  return time_runs(o, [&] {
+    if (gravity) {
+      filter.process(cloud, 0.0, *gravity);
+    } else {
+      filter.process(cloud, 0.0);
+    }
+  });
 }
 
 // ---------------------------------------------------------------- nothing kept
@@ -416,11 +568,41 @@ std::string explain_nothing_kept(const Options& o, const Filter& filter, const C
 
 // ---------------------------------------------------------------- report
 
-void print_report(const Options& o, const Filter& filter, const Timing& t) {
+const char* format_name(const Options& o) {
+  if (!o.depth_path.empty()) return "depth image";
+  switch (resolve_format(o)) {
+    case Format::kPcd: return "pcd";
+    case Format::kPly: return "ply";
+    case Format::kBin: return "raw records";
+    default: return "kitti";
+  }
+}
+
+/// Why the stair rule put each wall (or none) where it did, by count.
+template <class AnyFilter>
+void print_walls(const AnyFilter& filter) {
+  const travkit::pff::FrameStats& s = filter.stats();
+  std::printf("walls     %u at a floor border, %u with no floor seen before a hole deeper than %.2f m; %u shallow "
+              "hole bins left open; points below the floor band: %llu on the ground slope allowance, %llu with "
+              "rays crossing the floor nearer than any floor return\n",
+              s.walls_at_floor_border, s.walls_without_floor, double(filter.params().blind_hole_depth_m),
+              s.shallow_holes_ignored, static_cast<unsigned long long>(s.hole_points_on_slope),
+              static_cast<unsigned long long>(s.hole_points_in_blind_zone));
+}
+
+void print_floor(const travkit::pff::FloorPlane& f) {
+  std::printf("floor     from the data: sensor %.3f m above it, roll %.2f deg, pitch %.2f deg (tilt %.2f deg); "
+              "%u of %u candidate points within the band (%.0f %%), RMS %.1f mm\n",
+              double(f.height_m), double(f.roll_deg), double(f.pitch_deg), double(f.tilt_deg), f.inliers,
+              f.candidates, 100.0 * double(f.inlier_share), 1000.0 * double(f.rms_m));
+}
+
+template <class AnyFilter>
+void print_report(const Options& o, const AnyFilter& filter, const Timing& t) {
   const travkit::pff::FrameStats& s = filter.stats();
   const travkit::pff::PffParams& p = filter.params();
   const travkit::LaserScan& scan = filter.scan();
-  std::printf("input     %s (%s)\n", o.input.c_str(), resolve_format(o) == Format::kPcd ? "pcd" : "kitti");
+  std::printf("input     %s (%s)\n", o.depth_path.empty() ? o.input.c_str() : o.depth_path.c_str(), format_name(o));
   std::printf("params    h_r %.3f m, sensor height %.3f m, min obstacle %.3f m, floor tolerance %.3f m, "
               "hole depth %.3f m\n          fov %g deg, R %g deg, range [%g, %g] m, stairs %s%s%s%s\n",
               double(p.robot_height_m), double(p.sensor_height_m()), double(p.min_obstacle_height_m),
@@ -440,27 +622,30 @@ void print_report(const Options& o, const Filter& filter, const Timing& t) {
               scan.ranges.size(), travkit::rad_to_deg(double(scan.angle_min)),
               travkit::rad_to_deg(double(scan.angle_increment)), s.filled_bins, s.filled_bins - s.wall_bins,
               s.wall_bins);
+  if (p.detect_holes) print_walls(filter);
   std::printf("process() median %.3f ms, min %.3f ms over %d runs\n", t.median_ms, t.min_ms, o.runs);
 }
 
-void print_summary(const Options& o, const Filter& filter, const Timing& t) {
+template <class AnyFilter>
+void print_summary(const Options& o, const AnyFilter& filter, const Timing& t) {
   const travkit::pff::FrameStats& s = filter.stats();
   const travkit::pff::PffParams& p = filter.params();
   std::printf("%s (h_r %.2f m, h_f %.2f m, fov %g deg): %llu points -> %u/%zu beams filled, %u virtual walls "
               "(%u hole bins); process() %.2f ms%s%s\n",
-              base_name(o.input).c_str(), double(p.robot_height_m), double(p.sensor_height_m()), double(p.fov_deg),
+              base_name(o.depth_path.empty() ? o.input : o.depth_path).c_str(), double(p.robot_height_m), double(p.sensor_height_m()), double(p.fov_deg),
               static_cast<unsigned long long>(s.input_points), s.filled_bins, filter.scan().ranges.size(), s.wall_bins,
               s.hole_bins, t.median_ms, o.png_path.empty() ? "" : " -> ", o.png_path.c_str());
 }
 
 /// \throw std::runtime_error when the file cannot be written.
-void write_csv(const std::string& path, const Filter& filter) {
+template <class AnyFilter>
+void write_csv(const std::string& path, const AnyFilter& filter) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) throw std::runtime_error("cannot write '" + path + "'");
   std::fprintf(f, "angle_rad,range_m\n");
   const std::vector<float>& ranges = filter.scan().ranges;
   for (std::size_t i = 0; i < ranges.size(); ++i) {
-    const double angle = filter.bins().beam_angle(static_cast<std::uint32_t>(i));
+    const double angle = double(filter.scan().angle_min) + double(i) * double(filter.scan().angle_increment);
     const float r = ranges[i];
     // Spelled out: printf gives "-nan" on some C libraries.
     if (std::isnan(r)) {
@@ -781,12 +966,113 @@ RgbImage render(const Options& o, const Filter& filter, const Cloud& cloud) {
 
 // ---------------------------------------------------------------- main
 
+/// Where to look for the floor in the cloud's frame: up +z and forward +x
+/// for a LiDAR, up -y and forward +z in a camera's optical frame (where a
+/// camera looks down steeply, so the cone is wider).
+travkit::pff::FloorCalibrationParams calibration_params(bool optical) {
+  travkit::pff::FloorCalibrationParams c;
+  if (optical) {
+    c.up_in_sensor = {0.0f, -1.0f, 0.0f};
+    c.forward_in_sensor = {0.0f, 0.0f, 1.0f};
+    c.max_tilt_deg = 60.0f;
+  }
+  return c;
+}
+
+/// \throw UnusableInput when no floor was found.
+void use_floor(const travkit::pff::FloorPlane& floor, const travkit::pff::FloorCalibrationParams& c,
+               travkit::pff::PffParams& params) {
+  if (!floor.found) {
+    throw UnusableInput("--auto-floor: no floor plane found (" + std::to_string(floor.candidates) +
+                        " candidate points below the sensor within " + travkit_examples::number_text(double(c.max_tilt_deg)) +
+                        " deg of up): give --sensor-height and --pitch-deg instead, or --gravity to guide the search");
+  }
+  params.T_base_sensor = floor.T_base_sensor(c.forward_in_sensor);
+}
+
+int run_depth(const Options& o) {
+  const bool png = ends_with(o.depth_path, ".png");
+  const travkit::io::GrayImage image =
+      png ? travkit::io::read_png_depth_file(o.depth_path)
+          : travkit::io::read_pnm_file(o.depth_path, o.pgm_little_endian ? travkit::io::ByteOrder::kLittleEndian
+                                                                         : travkit::io::ByteOrder::kBigEndian);
+  travkit::sensors::PinholeIntrinsics k;
+  k.fx = *o.fx;
+  k.fy = *o.fy;
+  k.cx = *o.cx;
+  k.cy = *o.cy;
+  k.width = image.width;
+  k.height = image.height;
+  k.depth_scale = o.depth_scale;
+  k.range_min_m = o.depth_min_m;
+  k.range_max_m = o.depth_max_m;
+  k.validate();  // travkit::Error names the bad value: exit 2
+  travkit::pff::PffParams params = make_params(o);
+  // A depth image is always in the optical frame.
+  params.T_base_sensor = travkit::make_pose<double>(0.0, 0.0, double(o.sensor_height_m), 0.0,
+                                                    travkit::deg_to_rad(double(o.pitch_deg)), 0.0) *
+                         travkit::sensors::T_body_optical();
+  std::optional<travkit::pff::FloorPlane> floor;
+  if (o.auto_floor) {
+    const travkit::pff::FloorCalibrationParams c = calibration_params(true);
+    travkit::pff::FloorCalibrator calibrator(c);
+    floor = calibrator.fit_depth(image.pixels.data(), image.width, image.height, k, o.gravity);
+    use_floor(*floor, c, params);
+  }
+  travkit::pff::DepthImageFilter filter(params, k);
+  const std::optional<Eigen::Vector3f> gravity = levelling_gravity(o);
+  const Timing timing = time_runs(o, [&] {
+    if (gravity) {
+      filter.process(image.pixels.data(), image.width, image.height, 0.0, *gravity);
+    } else {
+      filter.process(image.pixels.data(), image.width, image.height, 0.0);
+    }
+  });
+  if (floor) print_floor(*floor);
+  if (o.summary) {
+    print_summary(o, filter, timing);
+  } else {
+    print_report(o, filter, timing);
+  }
+  if (nothing_kept(filter.stats())) {
+    throw UnusableInput("all " + std::to_string(filter.stats().input_points) +
+                        " pixels dropped: check --depth-scale (0.001 for millimetres), --depth-min/--depth-max "
+                        "and the mounting");
+  }
+  if (!o.csv_path.empty()) write_csv(o.csv_path, filter);
+  if (!o.png_path.empty()) {
+    // The picture needs points: the image back-projected, through the cloud
+    // filter with the same parameters (the two give the same scan).
+    std::vector<Eigen::Vector3f> cloud;
+    travkit::sensors::back_project(travkit::sensors::DepthRays(k), image.pixels.data(), image.width, image.height,
+                                   cloud);
+    Filter cloud_filter(params);
+    if (gravity) {
+      cloud_filter.process(cloud, 0.0, *gravity);
+    } else {
+      cloud_filter.process(cloud, 0.0);
+    }
+    travkit_examples::write_png(o.png_path, render(o, cloud_filter, cloud));
+  }
+  return 0;
+}
+
 int run(const Options& o) {
+  if (!o.depth_path.empty()) return run_depth(o);
   const LoadedCloud loaded = load(o);
-  Filter filter(make_params(o));  // validates: travkit::Error names the bad field
+  travkit::pff::PffParams params = make_params(o);
+  std::optional<travkit::pff::FloorPlane> floor;
+  if (o.auto_floor) {
+    const travkit::pff::FloorCalibrationParams c = calibration_params(o.rotate_optical);
+    travkit::pff::FloorCalibrator calibrator(c);
+    with_cloud(loaded, [&](const auto& cloud) { floor = calibrator.fit(cloud, o.gravity); });
+    use_floor(*floor, c, params);
+  }
+  Filter filter(params);  // validates: travkit::Error names the bad field
   with_cloud(loaded, [&](const auto& cloud) {
     if (travkit::cloud_size(cloud) == 0) throw UnusableInput("'" + o.input + "' holds no points (POINTS 0)");
     const Timing timing = time_process(filter, cloud, o);
+    if (floor) print_floor(*floor);
     if (o.summary) {
       print_summary(o, filter, timing);
     } else {

@@ -37,7 +37,7 @@ file(GLOB_RECURSE TRAVKIT_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/localization/*.cpp)
 # The PNG reader links libpng: its tests are a target of their own, below.
-list(FILTER TRAVKIT_TEST_SOURCES EXCLUDE REGEX "/io/test_png_depth\\.cpp$")
+list(FILTER TRAVKIT_TEST_SOURCES EXCLUDE REGEX "/(io/test_png_depth|pff/test_floor_calibration_png)\\.cpp$")
 
 add_executable(travkit_tests ${TRAVKIT_TEST_SOURCES} test_all_headers.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/all_sim_headers.cpp $<TARGET_OBJECTS:travkit_block_headers>)
@@ -62,7 +62,7 @@ if(TARGET travkit::octomap)
 endif()
 
 if(TARGET travkit::png)
-  add_executable(travkit_png_tests io/test_png_depth.cpp)
+  add_executable(travkit_png_tests io/test_png_depth.cpp pff/test_floor_calibration_png.cpp)
   target_link_libraries(travkit_png_tests PRIVATE travkit::png travkit_warnings travkit_catch_main)
   target_compile_definitions(travkit_png_tests PRIVATE TRAVKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   catch_discover_tests(travkit_png_tests)

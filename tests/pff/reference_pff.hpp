@@ -64,6 +64,17 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
     }
   }
   if (p.detect_holes) {
+    // Rays crossing the floor plane nearer than the frame's nearest floor
+    // return cross it where the sensor sees no floor: they do not vote.
+    float nearest_floor = inf;
+    bool any_floor = false;
+    for (const auto& bin_floors : floors) {
+      for (float f : bin_floors) {
+        nearest_floor = std::min(nearest_floor, f);
+        any_floor = true;
+      }
+    }
+    if (!any_floor || !p.skip_blind_zone_rays) nearest_floor = 0.0f;
     const double slope = std::tan(double(p.ground_slope_deg) * 3.14159265358979323846 / 180.0);
     for (std::uint32_t bin = 0; bin < bins.size(); ++bin) {
       if (holes[bin].empty()) continue;
@@ -78,11 +89,13 @@ inline Result run(const std::vector<Eigen::Vector3f>& cloud, const travkit::pff:
       };
       float crossing_all = inf;
       for (const Hole& h : holes[bin]) crossing_all = std::min(crossing_all, h.crossing_d2);
+      if (crossing_all == inf) continue;
       const float first_border = border_before(crossing_all);
       const double from = first_border > 0.0f ? std::sqrt(double(first_border)) : 0.0;
       std::uint32_t votes = 0, deep = 0;
       float crossing = inf;
       for (const Hole& h : holes[bin]) {
+        if (h.crossing_d2 < nearest_floor) continue;
         const double allowance = double(p.hole_depth_m) + std::max(0.0, std::sqrt(double(h.d2)) - from) * slope;
         if (-double(h.z) <= allowance) continue;
         ++votes;

@@ -44,13 +44,14 @@ class BinAccumulator {
     hole_depth_m_ = params.hole_depth_m;
     blind_depth_m_ = params.blind_hole_depth_m;
     slope_ = static_cast<float>(std::tan(deg_to_rad(double(params.ground_slope_deg))));
-    reflection_tolerance_m_ = params.reflection_tolerance_m;
+    skip_blind_zone_ = params.skip_blind_zone_rays;
     on_slope_ = 0;
-    reflections_ = 0;
+    blind_zone_ = 0;
     hole_crossing_d2_.assign(bins, kInf);
     border_d2_.assign(bins, -1.0f);
     floor_count_ = 0;
     hole_count_ = 0;
+    hole_limit_ = floor_capacity;
     if (floor_.size() < floor_capacity) floor_.resize(floor_capacity);
     if (hole_.size() < floor_capacity) hole_.resize(floor_capacity);
   }
@@ -66,10 +67,10 @@ class BinAccumulator {
   /// squared horizontal distance `d2`; `crossing_d2`: squared distance at
   /// which the ray to it crosses the floor plane. Kept until the frame ends,
   /// like floor points: whether it is a hole depends on where the floor
-  /// before it ended (place_walls). Capacity comes from reset().
+  /// before it ended (place_walls). Room comes from reset(): with none
+  /// (holes off) the point is not kept.
   void add_hole(std::uint32_t bin, float d2, float z, float crossing_d2) noexcept {
-    assert(hole_count_ < hole_.size() && "reset() must reserve room for every point");
-    if (hole_count_ == hole_.size()) return;
+    if (hole_count_ >= hole_limit_) return;
     HolePoint& h = hole_[hole_count_++];
     h.bin = bin;
     h.d2 = d2;
@@ -126,23 +127,27 @@ class BinAccumulator {
     // 2. Which of them are holes: deeper than the band by more than ground
     //    falling away at ground_slope_deg from that border (from the
     //    sensor's footprint when no floor was seen) could be.
+    //    A ray that crosses the floor plane nearer than any floor return of
+    //    the frame crossed it where this sensor sees no floor at all (inside
+    //    its minimum range, under its own mount): the missing floor is no
+    //    evidence, and what it returned can be a reflection in a polished
+    //    floor (a mirror keeps the horizontal distance and flips the
+    //    height). Such points do not vote.
+    float nearest_floor_d2 = std::numeric_limits<float>::infinity();
+    for (std::size_t k = 0; k < floor_count_; ++k) nearest_floor_d2 = std::min(nearest_floor_d2, floor_[k].d2);
+    // No floor seen anywhere: nothing to judge by.
+    if (floor_count_ == 0 || !skip_blind_zone_) nearest_floor_d2 = 0.0f;
     std::fill(hole_crossing_d2_.begin(), hole_crossing_d2_.end(), std::numeric_limits<float>::infinity());
     for (std::size_t k = 0; k < hole_count_; ++k) {
       const HolePoint& h = hole_[k];
+      if (h.crossing_d2 < nearest_floor_d2) {
+        ++blind_zone_;
+        continue;
+      }
       const float border = border_d2_[h.bin] > 0.0f ? std::sqrt(border_d2_[h.bin]) : 0.0f;
       const float allowance = hole_depth_m_ + std::max(0.0f, std::sqrt(h.d2) - border) * slope_;
       if (-h.z <= allowance) {
         ++on_slope_;
-        continue;
-      }
-      // A shiny floor mirrors the room: a beam that glances off it and hits
-      // a chair leg comes back as a point below the floor, at the leg's
-      // horizontal distance (a mirror flips only the height). A point below
-      // the floor as far away as the bin's nearest obstacle is taken for
-      // such a reflection.
-      if (reflection_tolerance_m_ > 0.0f && nearest_d2_[h.bin] < std::numeric_limits<float>::infinity() &&
-          std::abs(std::sqrt(h.d2) - std::sqrt(nearest_d2_[h.bin])) <= reflection_tolerance_m_) {
-        ++reflections_;
         continue;
       }
       ++hole_votes_[h.bin];
@@ -198,8 +203,9 @@ class BinAccumulator {
     }
   }
 
-  /// Hole points of this frame taken for floor reflections.
-  [[nodiscard]] std::uint64_t hole_points_reflected() const noexcept { return reflections_; }
+  /// Hole points of this frame whose rays crossed the floor plane nearer
+  /// than any floor return of the frame.
+  [[nodiscard]] std::uint64_t hole_points_in_blind_zone() const noexcept { return blind_zone_; }
   /// Hole points of this frame within the ground slope allowance.
   [[nodiscard]] std::uint64_t hole_points_on_slope() const noexcept { return on_slope_; }
   /// Per bin, what the stair rule decided in the last place_walls().
@@ -225,8 +231,8 @@ class BinAccumulator {
   float hole_depth_m_ = 0.08f;
   float blind_depth_m_ = 0.2f;
   float slope_ = 0.0f;  ///< tan(ground_slope_deg)
-  float reflection_tolerance_m_ = 0.0f;
-  std::uint64_t reflections_ = 0;
+  std::uint64_t blind_zone_ = 0;
+  bool skip_blind_zone_ = true;
   std::uint64_t on_slope_ = 0;
   std::vector<float> hole_crossing_d2_;
   std::vector<float> border_d2_;
@@ -238,7 +244,8 @@ class BinAccumulator {
   };
   std::vector<FloorPoint> floor_;
   std::vector<HolePoint> hole_;  ///< like floor_: the first hole_count_ are this frame's
-  std::size_t hole_count_ = 0;  ///< sized to the largest frame seen; the first floor_count_ are this frame's
+  std::size_t hole_count_ = 0;
+  std::size_t hole_limit_ = 0;  ///< this frame's room: 0 with holes off  ///< sized to the largest frame seen; the first floor_count_ are this frame's
   std::size_t floor_count_ = 0;
 };
 

@@ -43,7 +43,7 @@ struct FrameStats {
   std::uint64_t obstacle_points = 0;  ///< in the obstacle band
   std::uint64_t hole_points = 0;      ///< below the floor by more than hole_depth_m
   std::uint64_t hole_points_on_slope = 0;  ///< of hole_points: within the ground slope allowance, not counted as holes
-  std::uint64_t hole_points_reflected = 0; ///< of hole_points: at the distance of their bin's nearest obstacle (a floor reflection)
+  std::uint64_t hole_points_in_blind_zone = 0; ///< of hole_points: their rays crossed the floor nearer than any floor return of the frame
   std::uint32_t hole_bins = 0;        ///< bins holding at least min_hole_points hole points (beyond the slope allowance)
   std::uint32_t wall_bins = 0;        ///< bins whose range is a virtual wall
   std::uint32_t walls_at_floor_border = 0;  ///< of wall_bins: at the last floor return before the hole

@@ -63,12 +63,12 @@ struct PffParams {
   /// its hole points lie deeper than this. A stairwell in front (steps
   /// below 0.2 m) still does. >= hole_depth_m.
   float blind_hole_depth_m = 0.20f;
-  /// [m] a point below the floor within this of its bin's nearest obstacle
-  /// (horizontally) is taken for that obstacle's reflection in a polished
-  /// floor, not a hole: a mirror flips a point's height and keeps its
-  /// horizontal distance. A real drop's points lie on the steps before the
-  /// stairwell's far wall, so they still vote. 0 turns this off; in [0, 1].
-  float reflection_tolerance_m = 0.15f;
+  /// A ray that crosses the floor plane nearer than any floor return of the
+  /// frame crossed it where the sensor sees no floor (inside its minimum
+  /// range, under its mount): its missing floor is no evidence, and what it
+  /// returned may be a reflection in a polished floor. true: such points do
+  /// not vote; false: they do, as in the paper.
+  bool skip_blind_zone_rays = true;
   /// Without floor seen before the hole, the paper puts the wall "directly
   /// in front of the robot": the safe default, since the floor crossing may
   /// lie past the real edge when the floor is hidden.
@@ -128,8 +128,6 @@ struct PffParams {
     if (!(blind_hole_depth_m >= hole_depth_m) || !finite(blind_hole_depth_m))
       throw_error("PffParams: blind_hole_depth_m = ", blind_hole_depth_m, " must be finite and >= hole_depth_m = ",
                   hole_depth_m);
-    if (!(reflection_tolerance_m >= 0.0f && reflection_tolerance_m <= 1.0f))
-      throw_error("PffParams: reflection_tolerance_m = ", reflection_tolerance_m, " must be in [0, 1]");
     if (detect_holes && min_hole_points == 0)
       throw_error("PffParams: min_hole_points = 0 must be >= 1");
     if (wall_policy == StairWallPolicy::kFixedDistance &&

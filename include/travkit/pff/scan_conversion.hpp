@@ -66,7 +66,7 @@ inline void finish_frame(const std::array<std::uint64_t, kPointCodes>& counts, B
   if (params.detect_holes) {
     const BinAccumulator::WallCounts walls = accumulator.place_walls(params);
     stats.hole_points_on_slope = accumulator.hole_points_on_slope();
-    stats.hole_points_reflected = accumulator.hole_points_reflected();
+    stats.hole_points_in_blind_zone = accumulator.hole_points_in_blind_zone();
     stats.hole_bins = walls.hole_bins;
     stats.wall_bins = walls.walls;
     stats.walls_at_floor_border = walls.at_border;
