@@ -71,7 +71,15 @@ if(octomap_FOUND)
   travkit_link_octomap(travkit_octomap)
 endif()
 
-if(TRAVKIT_BUILD_TESTS OR TRAVKIT_BUILD_BENCHMARKS OR TRAVKIT_BUILD_EXAMPLES OR TRAVKIT_BUILD_SOAK)
+# The Python package `travkit` (pybind11 + numpy): on by default when
+# travkit is the top-level project and pybind11 and Python's development
+# files are found (Debian: pybind11-dev, python3-dev); the C++ library never
+# needs them. Pass -DPython3_EXECUTABLE=/usr/bin/python3 to pick the
+# interpreter whose numpy the tests use.
+include(cmake/travkitPython.cmake)
+
+if(TRAVKIT_BUILD_TESTS OR TRAVKIT_BUILD_BENCHMARKS OR TRAVKIT_BUILD_EXAMPLES OR TRAVKIT_BUILD_SOAK
+   OR TRAVKIT_BUILD_PYTHON)
   include(cmake/travkitWarnings.cmake)
 endif()
 
@@ -87,6 +95,9 @@ if(TRAVKIT_BUILD_EXAMPLES)
 endif()
 if(TRAVKIT_BUILD_SOAK)
   add_subdirectory(soak)
+endif()
+if(TRAVKIT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # The API reference (target `docs`, when Doxygen is found); only at the top
