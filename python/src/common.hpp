@@ -177,6 +177,29 @@ Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_of(c
 /// every field in place (intensities, rings). TypeError otherwise.
 travkit::PointCloud2Layout layout_of_structured(const py::array& points, const char* who);
 
+// ---------------------------------------------------------------- grids
+
+/// A numpy occupancy image seen as travkit's Grid concept, in place:
+/// float32 (height, width), row j along +y from cell (0, 0), P(occupied) in
+/// [0, 1], NaN (or any value outside [0, 1]) unknown. Keeps its array alive.
+struct ArrayGrid {
+  py::array_t<float> cells;
+  double resolution_m = 0.05;
+  travkit::Pose2 origin_pose;
+
+  [[nodiscard]] int width() const noexcept { return int(cells.shape(1)); }
+  [[nodiscard]] int height() const noexcept { return int(cells.shape(0)); }
+  [[nodiscard]] double resolution() const noexcept { return resolution_m; }
+  [[nodiscard]] travkit::Pose2 origin() const noexcept { return origin_pose; }
+  [[nodiscard]] float occupancy(int i, int j) const noexcept {
+    return cells.data()[std::size_t(j) * std::size_t(width()) + std::size_t(i)];
+  }
+};
+
+/// Checks and wraps an occupancy array: float32, 2D, C-contiguous (a
+/// strided or float64 array is copied once into that layout).
+ArrayGrid array_grid(const py::handle& occupancy, double resolution_m, const travkit::Pose2& origin, const char* who);
+
 // ---------------------------------------------------------------- poses
 
 /// A 4 x 4 homogeneous matrix (numpy) into an isometry; travkit::Error

@@ -6,6 +6,7 @@
 
 #include "common.hpp"
 #include "travkit/core/angles.hpp"
+#include "travkit/core/grid.hpp"
 #include "travkit/core/laser_scan.hpp"
 #include "travkit/core/range_reading.hpp"
 
@@ -148,6 +149,17 @@ travkit::PointCloud2Layout layout_of_structured(const py::array& points, const c
     layout.fields.push_back({item.first.cast<std::string>(), field[1].cast<std::uint32_t>(), code, count});
   }
   return layout;
+}
+
+ArrayGrid array_grid(const py::handle& occupancy, double resolution_m, const travkit::Pose2& origin, const char* who) {
+  const py::array a = py::array::ensure(occupancy);
+  if (!a || a.ndim() != 2 || a.dtype().kind() != 'f') {
+    throw py::type_error(std::string(who) + ": an occupancy array must be a 2D float array (height, width) of "
+                         "P(occupied), NaN for unknown");
+  }
+  ArrayGrid grid{py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(a), resolution_m, origin};
+  travkit::check_grid(grid, who);
+  return grid;
 }
 
 Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_of(const py::handle& values, long columns,

@@ -157,6 +157,12 @@ class OccupancyGrid {
   [[nodiscard]] float occupancy(int i, int j) const noexcept {
     return observed(i, j) ? probability(i, j) : std::numeric_limits<float>::quiet_NaN();
   }
+  /// Every cell's log-odds and observed flag (0 or 1), row-major from cell
+  /// (0, 0) with rows along +y: width() * height() values each, for readers
+  /// that take a whole grid at once (numpy views in the Python bindings).
+  [[nodiscard]] const float* log_odds_data() const noexcept { return log_odds_.data(); }
+  [[nodiscard]] const std::uint8_t* observed_data() const noexcept { return observed_.data(); }
+
   /// The thresholds state() applies (read by travkit::grid_thresholds).
   [[nodiscard]] float free_threshold() const noexcept { return params_.free_threshold; }
   [[nodiscard]] float occupied_threshold() const noexcept { return params_.occupied_threshold; }
