@@ -26,7 +26,11 @@ namespace travkit_python {
 namespace py = pybind11;
 
 /// str() of any Python object, as std::string (for messages).
-inline std::string text_of(const py::handle& object) { return object.attr("__str__")().cast<std::string>(); }
+inline std::string text_of(const py::handle& object) {
+  const auto text = py::reinterpret_steal<py::object>(PyObject_Str(object.ptr()));
+  if (!text) throw py::error_already_set();
+  return text.cast<std::string>();
+}
 
 // ------------------------------------------------------------------ clouds
 

@@ -36,7 +36,7 @@ std::pair<py::ssize_t, py::dtype> struct_field(const py::dtype& dtype, const cha
 CloudArg cloud_from_numpy(const py::handle& points, const char* who) {
   if (!py::isinstance<py::array>(points)) {
     throw py::type_error(std::string(who) + ": points must be a numpy array of shape (N, 3) or a structured array "
-                         "with x, y, z fields, got " + text_of(py::type::of(points)));
+                         "with x, y, z fields, got " + text_of(py::type::of(points).attr("__name__")));
   }
   CloudArg arg;
   arg.array = py::reinterpret_borrow<py::array>(points);
