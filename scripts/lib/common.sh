@@ -12,6 +12,8 @@ TRAVKIT_DEBIAN_PACKAGES=(
   libpng-dev              # PNG pictures of the examples
   doxygen                 # API reference (scripts/check-docs)
   clang-14 libclang-rt-14-dev  # second compiler, libFuzzer and the sanitizer runtimes
+  pybind11-dev python3-dev     # the Python package travkit (TRAVKIT_BUILD_PYTHON)
+  python3-numpy python3-pytest python3-venv  # its arrays, its tests, the install check's clean prefix
 )
 
 travkit_missing_packages() {
