@@ -7,6 +7,7 @@ set(TRAVKIT_PYTHON_SOURCES
   src/module.cpp
   src/core.cpp
   src/pff.cpp
+  src/pff_frames.cpp
   src/sensors.cpp
   src/mapping.cpp
   src/floors.cpp

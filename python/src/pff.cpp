@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common.hpp"
+#include "pff_frames.hpp"
 #include "travkit/pff/pff.hpp"
 
 namespace travkit_python {
@@ -132,12 +133,12 @@ void bind_filter(py::module_& m) {
               const travkit::PointCloud2View view(layout, static_cast<const std::uint8_t*>(array.data()),
                                                   std::size_t(array.nbytes()));
               py::gil_scoped_release release;
-              g ? filter.process(view, stamp, *g) : filter.process(view, stamp);
+              process_frame(filter, view, stamp, g);
             } else {
               const CloudArg cloud = cloud_from_numpy(points, "Filter.process");
               py::gil_scoped_release release;
               cloud.visit([&](const auto& view) -> const travkit::LaserScan& {
-                return g ? filter.process(view, stamp, *g) : filter.process(view, stamp);
+                return process_frame(filter, view, stamp, g);
               });
             }
             return filter.scan();
@@ -221,11 +222,9 @@ void bind_filter(py::module_& m) {
             {
               py::gil_scoped_release release;
               if (is_u16) {
-                const auto* d = static_cast<const std::uint16_t*>(image.data());
-                g ? filter.process(d, width, height, stamp, *g) : filter.process(d, width, height, stamp);
+                process_depth(filter, static_cast<const std::uint16_t*>(image.data()), width, height, stamp, g);
               } else {
-                const auto* d = static_cast<const float*>(image.data());
-                g ? filter.process(d, width, height, stamp, *g) : filter.process(d, width, height, stamp);
+                process_depth(filter, static_cast<const float*>(image.data()), width, height, stamp, g);
               }
             }
             return filter.scan();
