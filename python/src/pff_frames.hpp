@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The per-frame PFF calls of the bindings, compiled in a translation unit
-// of their own (pff_frames.cpp) that includes no pybind11: GCC's inlining
-// budget is per translation unit, and in one holding hundreds of binding
-// lambdas the filter's hot loops came out measurably slower than in a C++
-// program. Each function is the C++ call a user would write, nothing more.
+// of their own (pff_frames.cpp) that includes no pybind11. GCC's inlining
+// limits are per translation unit, so this keeps the code generated for the
+// filter's hot loops the same as in a C++ program, whatever the binding
+// file around it grows into. Each function is the C++ call a user would
+// write, nothing more.
 #pragma once
 #include <cstddef>
 #include <cstdint>
