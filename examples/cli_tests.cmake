@@ -89,6 +89,44 @@ travkit_cli_test(cli_pff_scan_bin_ambiguous EXIT 2
                  STDERR "'xyz48.bin' is ambiguous: its 48 bytes fit 16-byte .* and 12-byte x y z points alike"
                  COMMAND pff_scan --input xyz48.bin)
 
+travkit_cli_test(cli_pff_scan_bin_not_guessed EXIT 2
+                 STDERR "'xyzir80.bin' is ambiguous: its 80 bytes fit 16-byte KITTI records .* say --format kitti"
+                 COMMAND pff_scan --input xyzir80.bin)
+travkit_cli_test(cli_pff_scan_bin_fields EXIT 0 STDOUT_NOT "5 points"
+                 COMMAND pff_scan --input xyzir80.bin --format bin --fields x,y,z,i,ring --sensor-height 0.2 --runs 1)
+travkit_cli_test(cli_pff_scan_bin_needs_fields EXIT 2 STDERR "^pff_scan: --format bin needs --fields"
+                 COMMAND pff_scan --input xyzir80.bin --format bin)
+travkit_cli_test(cli_pff_scan_bin_record_size EXIT 2 STDERR "80 bytes is not a multiple of the 24-byte record"
+                 COMMAND pff_scan --input xyzir80.bin --format bin --fields x,y,z,i,ring --record-bytes 24)
+travkit_cli_test(cli_pff_scan_depth_needs_intrinsics EXIT 2 STDERR "^pff_scan: --depth needs the intrinsics"
+                 COMMAND pff_scan --depth ${_cli_data}/kinect2_stairs_frontal_depth.png --fx 366)
+travkit_cli_test(cli_pff_scan_bad_wall_policy EXIT 2 STDERR "^pff_scan: --wall-policy: 'wall' must be fixed or crossing"
+                 COMMAND pff_scan --input ${_vlp16} --wall-policy wall)
+travkit_cli_test(cli_pff_scan_blind_depth_shallow EXIT 2 STDERR "blind_hole_depth_m = 0.01 must be finite and >= hole_depth_m"
+                 COMMAND pff_scan --input ${_vlp16} --blind-hole-depth 0.01)
+travkit_cli_test(cli_pff_scan_range_limits EXIT 2 STDERR "range_min_m = 5 and range_max_m = 2 must satisfy"
+                 COMMAND pff_scan --input ${_vlp16} --range-min 5 --range-max 2)
+
+# ---------------------------------------------------------------- every real frame: the floor from the data, no wall
+# Exit 0 and no non-zero wall count in the summary (no square brackets, see above).
+set(_any_walls "(1|2|3|4|5|6|7|8|9)(0|1|2|3|4|5|6|7|8|9)* virtual walls")
+travkit_cli_test(cli_pff_scan_auto_floor_vlp16 EXIT 0 STDOUT_NOT "${_any_walls}"
+                 COMMAND pff_scan --input ${_vlp16} --auto-floor --summary --runs 1)
+travkit_cli_test(cli_pff_scan_auto_floor_hesai EXIT 0 STDOUT_NOT "${_any_walls}"
+                 COMMAND pff_scan --input ${_cli_data}/hesai_xt16_frame.pcd --auto-floor --summary --runs 1)
+travkit_cli_test(cli_pff_scan_auto_floor_kinect EXIT 0 STDOUT_NOT "${_any_walls}"
+                 COMMAND pff_scan --input ${_cli_data}/kinect_grabber_frame.pcd --rotate-optical --auto-floor
+                         --fov-deg 60 --h-r 1.0 --summary --runs 1)
+# The stored stairs cloud is levelled with x down: its up, as gravity.
+travkit_cli_test(cli_pff_scan_auto_floor_stairs_cloud EXIT 0 STDOUT_NOT "${_any_walls}"
+                 COMMAND pff_scan --input ${_cli_data}/kinect2_stairs_frontal.pcd --gravity -1,0,0 --auto-floor
+                         --fov-deg 60 --summary --runs 1)
+# The same frame's depth image with its IMU sample (accelerometer -442, 0, 875
+# in the camera's x forward, z up; in the optical frame 0, -875, -442).
+travkit_cli_test(cli_pff_scan_auto_floor_stairs_depth EXIT 0 STDOUT_NOT "${_any_walls}"
+                 COMMAND pff_scan --depth ${_cli_data}/kinect2_stairs_frontal_depth.png --fx 366 --fy 366
+                         --cx 255.5 --cy 211.5 --gravity 0,-875,-442 --auto-floor --fov-deg 60 --summary --runs 1)
+
 # ---------------------------------------------------------------- nothing usable: exit 1, the cause named
 travkit_cli_test(cli_pff_scan_empty_bin EXIT 1 STDERR "^pff_scan: 'empty.bin' holds no points"
                  COMMAND pff_scan --input empty.bin)

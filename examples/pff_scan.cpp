@@ -379,8 +379,15 @@ std::vector<unsigned char> read_bytes(const std::string& path) {
 /// \throw travkit::Error when the file cannot be read, its size is not a
 /// multiple of 16, or its size also fits 12-byte x y z points and the
 /// fourth floats are no intensities (negative or not finite).
-std::vector<KittiPoint> read_kitti(const std::string& path) {
+std::vector<KittiPoint> read_kitti(const std::string& path, bool explicit_format) {
   const std::vector<unsigned char> bytes = read_bytes(path);
+  // A .bin says nothing of its layout: sizes that also fit the common
+  // 20-byte x y z intensity ring records are not guessed at.
+  if (!explicit_format && !bytes.empty() && bytes.size() % 16 == 0 && bytes.size() % 20 == 0) {
+    travkit::detail::throw_error("'", path, "' is ambiguous: its ", bytes.size(),
+                                 " bytes fit 16-byte KITTI records (x y z intensity) and 20-byte ones (x y z "
+                                 "intensity ring) alike: say --format kitti, or --format bin --fields x,y,z,i,ring");
+  }
   // Without intensity a cloud is 12 bytes a point (24 in float64).
   const bool fits_xyz = bytes.size() % 12 == 0;
   if (bytes.size() % 16 != 0) {
@@ -424,7 +431,7 @@ LoadedCloud load(const Options& o) {
     cloud.ply = travkit::io::read_ply_file(o.input);
     (void)cloud.ply.view();
   } else {
-    cloud.kitti = read_kitti(o.input);
+    cloud.kitti = read_kitti(o.input, o.format == Format::kKitti);
   }
   return cloud;
 }
@@ -568,13 +575,13 @@ std::string explain_nothing_kept(const Options& o, const Filter& filter, const C
 
 // ---------------------------------------------------------------- report
 
-const char* format_name(const Options& o) {
+std::string format_name(const Options& o) {
   if (!o.depth_path.empty()) return "depth image";
   switch (resolve_format(o)) {
     case Format::kPcd: return "pcd";
     case Format::kPly: return "ply";
-    case Format::kBin: return "raw records";
-    default: return "kitti";
+    case Format::kBin: return "raw records " + o.fields;
+    default: return "kitti: float32 x y z intensity, 16-byte records";
   }
 }
 
@@ -602,14 +609,15 @@ void print_report(const Options& o, const AnyFilter& filter, const Timing& t) {
   const travkit::pff::FrameStats& s = filter.stats();
   const travkit::pff::PffParams& p = filter.params();
   const travkit::LaserScan& scan = filter.scan();
-  std::printf("input     %s (%s)\n", o.depth_path.empty() ? o.input.c_str() : o.depth_path.c_str(), format_name(o));
+  std::printf("input     %s (%s): %llu points\n", o.depth_path.empty() ? o.input.c_str() : o.depth_path.c_str(),
+              format_name(o).c_str(), static_cast<unsigned long long>(filter.stats().input_points));
   std::printf("params    h_r %.3f m, sensor height %.3f m, min obstacle %.3f m, floor tolerance %.3f m, "
               "hole depth %.3f m\n          fov %g deg, R %g deg, range [%g, %g] m, stairs %s%s%s%s\n",
               double(p.robot_height_m), double(p.sensor_height_m()), double(p.min_obstacle_height_m),
               double(p.floor_tolerance_m), double(p.hole_depth_m), double(p.fov_deg), double(p.resolution_deg),
               double(p.range_min_m), double(p.range_max_m), p.detect_holes ? "on" : "off",
               o.rotate_optical ? ", optical frame" : "", o.pitch_deg != 0.0f ? ", pitched" : "",
-              o.gravity ? ", levelled by gravity" : "");
+              o.auto_floor ? ", levelled by the floor found" : o.gravity ? ", levelled by gravity" : "");
   std::printf("stats     input_points    %llu\n", static_cast<unsigned long long>(s.input_points));
   const std::pair<const char*, std::uint64_t> rows[] = {
       {"dropped_invalid", s.dropped_invalid}, {"dropped_range", s.dropped_range},
@@ -969,12 +977,26 @@ RgbImage render(const Options& o, const Filter& filter, const Cloud& cloud) {
 /// Where to look for the floor in the cloud's frame: up +z and forward +x
 /// for a LiDAR, up -y and forward +z in a camera's optical frame (where a
 /// camera looks down steeply, so the cone is wider).
-travkit::pff::FloorCalibrationParams calibration_params(bool optical) {
+travkit::pff::FloorCalibrationParams calibration_params(bool optical, const std::optional<Eigen::Vector3f>& gravity) {
   travkit::pff::FloorCalibrationParams c;
   if (optical) {
     c.up_in_sensor = {0.0f, -1.0f, 0.0f};
     c.forward_in_sensor = {0.0f, 0.0f, 1.0f};
     c.max_tilt_deg = 60.0f;
+  }
+  if (gravity) {
+    // The scan's 0 rad: the nominal forward axis, unless gravity says the
+    // cloud is stored on its side; then the sensor axis most nearly level.
+    // Roll and pitch are reported against the nominal mounting, so up stays
+    // nominal too, except for a cloud stored on its side.
+    const Eigen::Vector3f up = gravity->normalized();
+    if (std::abs(up.dot(c.forward_in_sensor.normalized())) > 0.9f) {
+      c.up_in_sensor = up;
+      const Eigen::Vector3f axes[] = {Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitY(), Eigen::Vector3f::UnitZ()};
+      c.forward_in_sensor = *std::min_element(std::begin(axes), std::end(axes), [&](const auto& a, const auto& b) {
+        return std::abs(a.dot(up)) < std::abs(b.dot(up));
+      });
+    }
   }
   return c;
 }
@@ -1014,7 +1036,7 @@ int run_depth(const Options& o) {
                          travkit::sensors::T_body_optical();
   std::optional<travkit::pff::FloorPlane> floor;
   if (o.auto_floor) {
-    const travkit::pff::FloorCalibrationParams c = calibration_params(true);
+    const travkit::pff::FloorCalibrationParams c = calibration_params(true, o.gravity);
     travkit::pff::FloorCalibrator calibrator(c);
     floor = calibrator.fit_depth(image.pixels.data(), image.width, image.height, k, o.gravity);
     use_floor(*floor, c, params);
@@ -1063,7 +1085,7 @@ int run(const Options& o) {
   travkit::pff::PffParams params = make_params(o);
   std::optional<travkit::pff::FloorPlane> floor;
   if (o.auto_floor) {
-    const travkit::pff::FloorCalibrationParams c = calibration_params(o.rotate_optical);
+    const travkit::pff::FloorCalibrationParams c = calibration_params(o.rotate_optical, o.gravity);
     travkit::pff::FloorCalibrator calibrator(c);
     with_cloud(loaded, [&](const auto& cloud) { floor = calibrator.fit(cloud, o.gravity); });
     use_floor(*floor, c, params);
