@@ -908,6 +908,7 @@ def main():
     raw_points_seeds()
     ply_seeds()
     png_seeds()
+    floor_calibration_seeds()
     total_files = total_bytes = 0
     for target in sorted(os.listdir(OUT)):
         files = os.listdir(os.path.join(OUT, target))
@@ -916,6 +917,38 @@ def main():
         total_bytes += size
         print("%-24s %3d files %8d bytes" % (target, len(files), size))
     print("%-24s %3d files %8d bytes" % ("total", total_files, total_bytes))
+
+
+def floor_calibration_seeds():
+    """A level floor 0.5 m below with a wall, a tilted one with a gravity
+    reading, and a small depth image of a floor seen by a pitched camera."""
+    import math
+    header = struct.pack("<B", 0) + f32(30.0, 0.02, 4.0, 0.03) + struct.pack("<HH", 99, 999)
+    points = []
+    for i in range(20):
+        for j in range(20):
+            points += [0.3 + 0.2 * i, -2.0 + 0.2 * j, -0.5]
+    for k in range(40):
+        points += [3.0, -1.0 + 0.05 * k, 0.2]
+    write("fuzz_floor_calibration", "level_floor", header + f32(*points))
+    tilt = math.radians(10.0)
+    tilted = []
+    for i in range(15):
+        for j in range(15):
+            x, y = 0.5 + 0.2 * i, -1.5 + 0.2 * j
+            tilted += [x, y, -0.8 + x * math.tan(tilt)]
+    header = struct.pack("<B", 1) + f32(30.0, 0.02, 4.0, 0.03) + struct.pack("<HH", 99, 999)
+    write("fuzz_floor_calibration", "tilted_with_gravity",
+          header + f32(-math.sin(tilt), 0.0, math.cos(tilt)) + f32(*tilted))
+    header = struct.pack("<B", 2) + f32(60.0, 0.02, 4.0, 0.03) + struct.pack("<HH", 99, 999)
+    depth = []
+    for v in range(24):
+        for u in range(32):
+            # A floor 0.6 m below a camera looking 30 deg down: depth along z.
+            ray_y = (v - 11.5) / 30.0
+            denom = math.sin(math.radians(30.0)) + ray_y * math.cos(math.radians(30.0))
+            depth.append(int(min(65535, 600.0 / denom)) if denom > 0.05 else 0)
+    write("fuzz_floor_calibration", "depth_floor", header + struct.pack("<%dH" % len(depth), *depth))
 
 
 if __name__ == "__main__":

@@ -102,8 +102,14 @@ void bind_pgm(py::module_& m) {
             return view_of(image.pixels.data(), {py::ssize_t(image.height), py::ssize_t(image.width)}, self);
           },
           "uint16 (height, width) read-only view, top row first");
-  m.def("read_pgm", &tio::read_pnm_file, py::arg("path"),
-        "Reads an 8- or 16-bit PGM (binary or ascii). Raises travkit.Error for a malformed file.");
+  m.def(
+      "read_pgm",
+      [](const std::string& path, bool little_endian) {
+        return tio::read_pnm_file(path, little_endian ? tio::ByteOrder::kLittleEndian : tio::ByteOrder::kBigEndian);
+      },
+      py::arg("path"), py::arg("little_endian") = false,
+      "Reads an 8- or 16-bit PGM (binary or ascii). little_endian: 16-bit samples written low byte first (not the "
+      "standard order, which is big-endian). Raises travkit.Error for a malformed file.");
   m.def("write_pgm",
         [](const std::string& path, const py::array& pixels, std::uint32_t maxval, bool ascii) {
           if (pixels.ndim() != 2 || (pixels.dtype().kind() != 'u' && pixels.dtype().kind() != 'i')) {

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // travkit.pff: the Point-cloud Fast Filter over numpy clouds and depth
-// images. Every binding of the PFF block lives here; a new PFF class (such
-// as floor calibration, issue 16) gets its own bind_* function below, called
-// from bind_pff.
+// images, and the floor calibration that gives them their mounting. Every
+// binding of the PFF block lives here; each class group has its own bind_*
+// function, called from bind_pff.
 #include <optional>
 #include <string>
 
 #include "common.hpp"
 #include "pff_frames.hpp"
+#include "travkit/pff/floor_calibration.hpp"
 #include "travkit/pff/pff.hpp"
 
 namespace travkit_python {
@@ -54,6 +55,12 @@ void bind_params(py::module_& m) {
       .field("range_max_m", &PffParams::range_max_m, "[m] horizontal distance: points at or beyond it are dropped")
       .field("detect_holes", &PffParams::detect_holes, "False skips the virtual-wall stage")
       .field("min_hole_points", &PffParams::min_hole_points, "hole points a bin needs before it gets a wall, >= 1")
+      .field("ground_slope_deg", &PffParams::ground_slope_deg,
+             "[deg] ground falling away this steeply from the bin's last floor return is ground, not a hole, in [0, 45)")
+      .field("blind_hole_depth_m", &PffParams::blind_hole_depth_m,
+             "[m] with no floor return before a hole, only points deeper than this make a wall, >= hole_depth_m")
+      .field("skip_blind_zone_rays", &PffParams::skip_blind_zone_rays,
+             "rays crossing the floor plane nearer than any floor return of the frame do not vote")
       .field("wall_policy", &PffParams::wall_policy, "StairWallPolicy without floor seen before the hole")
       .field("fixed_wall_distance_m", &PffParams::fixed_wall_distance_m,
              "[m] wall distance for FIXED_DISTANCE, in [range_min_m, range_max_m)")
@@ -76,6 +83,16 @@ void bind_params(py::module_& m) {
       .def_readonly("hole_points", &FrameStats::hole_points, "below the floor by more than hole_depth_m")
       .def_readonly("hole_bins", &FrameStats::hole_bins, "bins holding at least min_hole_points hole points")
       .def_readonly("wall_bins", &FrameStats::wall_bins, "bins whose range is a virtual wall")
+      .def_readonly("walls_at_floor_border", &FrameStats::walls_at_floor_border,
+                    "of wall_bins: at the last floor return before the hole")
+      .def_readonly("walls_without_floor", &FrameStats::walls_without_floor,
+                    "of wall_bins: no floor seen before a hole deeper than blind_hole_depth_m")
+      .def_readonly("shallow_holes_ignored", &FrameStats::shallow_holes_ignored,
+                    "hole bins with no floor seen and no point deeper than blind_hole_depth_m: no wall")
+      .def_readonly("hole_points_on_slope", &FrameStats::hole_points_on_slope,
+                    "points below the band within the ground slope allowance")
+      .def_readonly("hole_points_in_blind_zone", &FrameStats::hole_points_in_blind_zone,
+                    "points below the band whose rays crossed the floor nearer than any floor return")
       .def_readonly("filled_bins", &FrameStats::filled_bins, "bins with a range (obstacle or wall)")
       .def("as_dict", [](const FrameStats& s) {
         py::dict d;
@@ -89,6 +106,11 @@ void bind_params(py::module_& m) {
         d["hole_points"] = s.hole_points;
         d["hole_bins"] = s.hole_bins;
         d["wall_bins"] = s.wall_bins;
+        d["walls_at_floor_border"] = s.walls_at_floor_border;
+        d["walls_without_floor"] = s.walls_without_floor;
+        d["shallow_holes_ignored"] = s.shallow_holes_ignored;
+        d["hole_points_on_slope"] = s.hole_points_on_slope;
+        d["hole_points_in_blind_zone"] = s.hole_points_in_blind_zone;
         d["filled_bins"] = s.filled_bins;
         return d;
       })
@@ -109,6 +131,25 @@ void bind_params(py::module_& m) {
       .value("CLEARANCE", travkit::pff::Band::kClearance)
       .value("FLOOR", travkit::pff::Band::kFloor)
       .value("HOLE", travkit::pff::Band::kHole);
+
+  py::enum_<travkit::pff::WallReason>(m, "WallReason", "What the stair rule decided for one beam.")
+      .value("NONE", travkit::pff::WallReason::kNone, "not a hole bin")
+      .value("FLOOR_BORDER", travkit::pff::WallReason::kFloorBorder, "wall at the last floor return before the hole")
+      .value("NO_FLOOR_FIXED", travkit::pff::WallReason::kNoFloorFixed,
+             "no floor before a deep hole: wall at fixed_wall_distance_m")
+      .value("NO_FLOOR_CROSSING", travkit::pff::WallReason::kNoFloorCrossing,
+             "no floor before a deep hole: wall where its rays cross the floor plane")
+      .value("SHALLOW_IGNORED", travkit::pff::WallReason::kShallowIgnored,
+             "hole bin with no floor before it and nothing deeper than blind_hole_depth_m: no wall")
+      .value("OBSTACLE_NEARER", travkit::pff::WallReason::kObstacleNearer, "a wall was due but an obstacle is nearer");
+}
+
+/// Per beam, the WallReason values of the last frame as a read-only uint8 view.
+template <class AnyFilter>
+py::array wall_reasons_of(const py::object& self) {
+  const auto& reasons = self.cast<const AnyFilter&>().wall_reasons();
+  static_assert(sizeof(travkit::pff::WallReason) == 1, "WallReason is one byte");
+  return view_of(reinterpret_cast<const std::uint8_t*>(reasons.data()), {py::ssize_t(reasons.size())}, self);
 }
 
 void bind_filter(py::module_& m) {
@@ -163,6 +204,9 @@ void bind_filter(py::module_& m) {
           },
           "uint32 per beam: index of the input point that gave its range, or NO_POINT / VIRTUAL_WALL. A read-only "
           "view, overwritten by the next process()")
+      .def_property_readonly("wall_reasons", &wall_reasons_of<Filter>,
+                             "uint8 per beam: the WallReason of the stair rule, a read-only view overwritten by the "
+                             "next process()")
       .def_property_readonly("T_base_scan", [](const Filter& f) { return f.T_base_scan().matrix(); },
                              "4 x 4 pose of the scan frame in the base frame (the sensor's footprint)")
       .def(
@@ -244,6 +288,8 @@ void bind_filter(py::module_& m) {
             return view_of(w.data(), {py::ssize_t(w.size())}, self);
           },
           "uint32 per beam: row-major pixel index that gave its range, or NO_POINT / VIRTUAL_WALL")
+      .def_property_readonly("wall_reasons", &wall_reasons_of<DepthImageFilter>,
+                             "uint8 per beam: the WallReason of the stair rule")
       .def_property_readonly("T_base_scan", [](const DepthImageFilter& f) { return f.T_base_scan().matrix(); },
                              "4 x 4 pose of the scan frame in the base frame");
 
@@ -254,11 +300,180 @@ void bind_filter(py::module_& m) {
         py::arg("scan"), py::arg("resolution_deg"), "The paper's ScanVector of a scan (float32).");
 }
 
+using travkit::pff::FloorCalibrationParams;
+using travkit::pff::FloorCalibrator;
+using travkit::pff::FloorPlane;
+using travkit::pff::FloorTracker;
+using travkit::pff::FloorTrackerParams;
+
+/// A sensor-frame direction given as a 3-vector of any numbers.
+Eigen::Vector3f direction_from(const Eigen::Vector3d& v) { return v.cast<float>(); }
+
+/// A depth image as the C++ calibrator reads it: uint16 or float32, rows contiguous.
+template <class Visit>
+auto with_depth_image(const py::array& depth, const char* who, Visit&& visit) {
+  if (depth.ndim() != 2) {
+    throw py::type_error(std::string(who) + ": depth must be a 2D (height, width) image, got " +
+                         std::to_string(depth.ndim()) + " dimensions");
+  }
+  const bool is_u16 = depth.dtype().is(py::dtype::of<std::uint16_t>());
+  if (!is_u16 && !depth.dtype().is(py::dtype::of<float>())) {
+    throw py::type_error(std::string(who) + ": depth must be uint16 (units of depth_scale) or float32 [m], got " +
+                         text_of(depth.dtype()));
+  }
+  const py::array image = is_u16 ? py::array(py::array_t<std::uint16_t, py::array::c_style>::ensure(depth))
+                                 : py::array(py::array_t<float, py::array::c_style>::ensure(depth));
+  const auto height = std::size_t(image.shape(0)), width = std::size_t(image.shape(1));
+  if (is_u16) return visit(static_cast<const std::uint16_t*>(image.data()), width, height);
+  return visit(static_cast<const float*>(image.data()), width, height);
+}
+
+void bind_floor_calibration(py::module_& m) {
+  ParamsClass<FloorCalibrationParams> params(
+      m, "FloorCalibrationParams",
+      "Where to look for the floor in a frame and how to fit it; directions in the sensor frame, distances in "
+      "metres, angles in degrees.");
+  params
+      .property(
+          "up_in_sensor", [](const FloorCalibrationParams& p) { return Eigen::Vector3d(p.up_in_sensor.cast<double>()); },
+          [](FloorCalibrationParams& p, const Eigen::Vector3d& v) { p.up_in_sensor = direction_from(v); },
+          "roughly up in the sensor frame: (0, 0, 1) for an upright LiDAR, (0, -1, 0) for an optical frame")
+      .property(
+          "forward_in_sensor",
+          [](const FloorCalibrationParams& p) { return Eigen::Vector3d(p.forward_in_sensor.cast<double>()); },
+          [](FloorCalibrationParams& p, const Eigen::Vector3d& v) { p.forward_in_sensor = direction_from(v); },
+          "the sensor direction that becomes the base's +x once levelled: (1, 0, 0) or (0, 0, 1) for an optical frame")
+      .field("max_tilt_deg", &FloorCalibrationParams::max_tilt_deg, "[deg] largest angle of the floor's normal from up")
+      .field("gravity_tolerance_deg", &FloorCalibrationParams::gravity_tolerance_deg,
+             "[deg] with a gravity vector, the normal lies this close to it")
+      .field("min_height_m", &FloorCalibrationParams::min_height_m, "[m] the floor is at least this far below")
+      .field("max_height_m", &FloorCalibrationParams::max_height_m, "[m] and at most this far")
+      .field("min_range_m", &FloorCalibrationParams::min_range_m, "[m] nearer points are not used")
+      .field("max_range_m", &FloorCalibrationParams::max_range_m, "[m] farther points are not used")
+      .field("inlier_distance_m", &FloorCalibrationParams::inlier_distance_m, "[m] a point this close supports a plane")
+      .field("iterations", &FloorCalibrationParams::iterations, "RANSAC hypotheses")
+      .field("max_samples", &FloorCalibrationParams::max_samples, "points the fit uses at most")
+      .field("lowest_plane_share", &FloorCalibrationParams::lowest_plane_share,
+             "a lower parallel plane with this share of the best plane's support is the floor")
+      .field("min_inliers", &FloorCalibrationParams::min_inliers, "fewer supporting points is no floor")
+      .field("seed", &FloorCalibrationParams::seed, "RANSAC draws: the same cloud and seed give the same plane");
+  params.finish();
+
+  py::class_<FloorPlane>(m, "FloorPlane",
+                         "The floor plane n . p + offset = 0 in the sensor frame (n up, unit) and what it means for "
+                         "PFF: the sensor's height, roll and pitch, and the fit's quality.")
+      .def_readonly("found", &FloorPlane::found)
+      .def_property_readonly("normal", [](const FloorPlane& f) { return Eigen::Vector3d(f.normal.cast<double>()); },
+                             "unit normal in the sensor frame, pointing up")
+      .def_readonly("offset_m", &FloorPlane::offset_m, "[m] the plane's offset (= height_m)")
+      .def_readonly("height_m", &FloorPlane::height_m, "[m] the sensor above the floor: PFF's h_f")
+      .def_readonly("roll_deg", &FloorPlane::roll_deg, "[deg] against the nominal mounting, right side down > 0")
+      .def_readonly("pitch_deg", &FloorPlane::pitch_deg, "[deg] against the nominal mounting, nose down > 0")
+      .def_readonly("tilt_deg", &FloorPlane::tilt_deg, "[deg] angle between the normal and the nominal up")
+      .def_readonly("inliers", &FloorPlane::inliers, "points within inlier_distance_m of the plane")
+      .def_readonly("candidates", &FloorPlane::candidates, "points the fit looked at")
+      .def_readonly("inlier_share", &FloorPlane::inlier_share, "inliers / candidates")
+      .def_readonly("rms_m", &FloorPlane::rms_m, "[m] RMS distance of the inliers")
+      .def(
+          "T_base_sensor",
+          [](const FloorPlane& f, const Eigen::Vector3d& forward, double yaw_rad) {
+            return Eigen::Matrix4d(f.T_base_sensor(direction_from(forward), yaw_rad).matrix());
+          },
+          py::arg("forward_in_sensor"), py::arg("yaw_rad") = 0.0,
+          "4 x 4 levelled sensor pose for PffParams.T_base_sensor (origin on the floor under the sensor)")
+      .def("__repr__", [](const FloorPlane& f) {
+        if (!f.found) return std::string("FloorPlane(found=False, candidates=") + std::to_string(f.candidates) + ")";
+        return "FloorPlane(height_m=" + std::to_string(f.height_m) + ", roll_deg=" + std::to_string(f.roll_deg) +
+               ", pitch_deg=" + std::to_string(f.pitch_deg) + ", inliers=" + std::to_string(f.inliers) + " of " +
+               std::to_string(f.candidates) + ", rms_m=" + std::to_string(f.rms_m) + ")";
+      });
+
+  py::class_<FloorCalibrator>(m, "FloorCalibrator",
+                              "Finds the floor in one frame: RANSAC (MSAC scores) over near-horizontal planes below "
+                              "the sensor, the lowest well-supported one, refined by least squares.")
+      .def(py::init<const FloorCalibrationParams&>(), py::arg("params") = FloorCalibrationParams{},
+           "Raises travkit.Error when params.validate() does.")
+      .def(
+          "fit",
+          [](FloorCalibrator& c, const py::handle& points, const std::optional<Eigen::Vector3d>& gravity) {
+            const CloudArg cloud = cloud_from_numpy(points, "FloorCalibrator.fit");
+            const std::optional<Eigen::Vector3f> g = gravity_from(gravity);
+            py::gil_scoped_release release;
+            return cloud.visit([&](const auto& view) { return c.fit(view, g); });
+          },
+          py::arg("points"), py::arg("gravity") = py::none(),
+          "The floor of a cloud (float32/float64 (N, >= 3) or structured x, y, z, in place). gravity: an "
+          "accelerometer at rest in the sensor frame (pointing up): the normal is looked for near it. The GIL is "
+          "released while it runs.")
+      .def(
+          "fit_depth",
+          [](FloorCalibrator& c, const py::array& depth, const travkit::sensors::PinholeIntrinsics& k,
+             const std::optional<Eigen::Vector3d>& gravity) {
+            const std::optional<Eigen::Vector3f> g = gravity_from(gravity);
+            return with_depth_image(depth, "FloorCalibrator.fit_depth", [&](const auto* pixels, std::size_t w, std::size_t h) {
+              py::gil_scoped_release release;
+              return c.fit_depth(pixels, w, h, k, g);
+            });
+          },
+          py::arg("depth"), py::arg("intrinsics"), py::arg("gravity") = py::none(),
+          "The floor of a depth image (uint16 in units of depth_scale, or float32 [m]) in the camera's optical "
+          "frame: set up_in_sensor (0, -1, 0) and forward_in_sensor (0, 0, 1) in the params.")
+      .def_property_readonly("params", &FloorCalibrator::params);
+
+  m.def(
+      "calibrate_floor",
+      [](const py::handle& points, const FloorCalibrationParams& p, const std::optional<Eigen::Vector3d>& gravity) {
+        FloorCalibrator calibrator(p);
+        const CloudArg cloud = cloud_from_numpy(points, "calibrate_floor");
+        const std::optional<Eigen::Vector3f> g = gravity_from(gravity);
+        py::gil_scoped_release release;
+        return cloud.visit([&](const auto& view) { return calibrator.fit(view, g); });
+      },
+      py::arg("points"), py::arg("params") = FloorCalibrationParams{}, py::arg("gravity") = py::none(),
+      "One-shot FloorCalibrator(params).fit(points, gravity).");
+  m.def(
+      "with_floor",
+      [](const PffParams& p, const FloorPlane& f, const Eigen::Vector3d& forward, double yaw_rad) {
+        return travkit::pff::with_floor(p, f, direction_from(forward), yaw_rad);
+      },
+      py::arg("params"), py::arg("floor"), py::arg("forward_in_sensor"), py::arg("yaw_rad") = 0.0,
+      "PffParams with T_base_sensor from a found floor (unchanged when none was found).");
+
+  ParamsClass<FloorTrackerParams> tracker_params(m, "FloorTrackerParams",
+                                                 "How FloorTracker follows the floor over frames.");
+  tracker_params.field("calibration", &FloorTrackerParams::calibration, "FloorCalibrationParams of the full fits")
+      .field("band_m", &FloorTrackerParams::band_m, "[m] points this close to the last plane feed the update")
+      .field("smoothing", &FloorTrackerParams::smoothing, "share of each frame's fit in the estimate, in (0, 1]")
+      .field("min_support_share", &FloorTrackerParams::min_support_share,
+             "below this share of the last full fit's inliers the floor is searched again")
+      .field("max_step_deg", &FloorTrackerParams::max_step_deg, "[deg] a larger jump of the normal is not believed")
+      .field("max_step_m", &FloorTrackerParams::max_step_m, "[m] a larger jump of the height is not believed")
+      .field("lost_frames", &FloorTrackerParams::lost_frames, "consecutive lost frames before a full fit");
+  tracker_params.finish();
+
+  py::class_<FloorTracker>(m, "FloorTracker",
+                           "Keeps the floor current over frames: one pass per frame near the last plane, a full fit "
+                           "when it is lost.")
+      .def(py::init<const FloorTrackerParams&>(), py::arg("params") = FloorTrackerParams{})
+      .def(
+          "update",
+          [](FloorTracker& t, const py::handle& points) {
+            const CloudArg cloud = cloud_from_numpy(points, "FloorTracker.update");
+            py::gil_scoped_release release;
+            return cloud.visit([&](const auto& view) { return t.update(view); });
+          },
+          py::arg("points"), "Updates the estimate with one cloud and returns it (found is False until a first fit).")
+      .def_property_readonly("plane", &FloorTracker::plane)
+      .def_property_readonly("full_fits", &FloorTracker::full_fits)
+      .def_property_readonly("frames", &FloorTracker::frames);
+}
+
 }  // namespace
 
 void bind_pff(py::module_& m) {
   bind_params(m);
   bind_filter(m);
+  bind_floor_calibration(m);
 }
 
 }  // namespace travkit_python

@@ -28,8 +28,8 @@ class GrayImage:
     def pixels(self) -> numpy.ndarray:
         """uint16 (height, width) read-only view, top row first"""
 
-def read_pgm(path: str) -> GrayImage:
-    """Reads an 8- or 16-bit PGM (binary or ascii). Raises travkit.Error for a malformed file."""
+def read_pgm(path: str, little_endian: bool = ...) -> GrayImage:
+    """Reads an 8- or 16-bit PGM (binary or ascii). little_endian: 16-bit samples written low byte first (not the standard order, which is big-endian). Raises travkit.Error for a malformed file."""
 
 def write_pgm(path: str, pixels: numpy.ndarray, maxval: int = ..., ascii: bool = ...) -> None:
     """Writes a PGM; raises travkit.Error when a sample exceeds maxval or the file cannot be written."""

@@ -49,7 +49,7 @@ class PffParams:
     """Parameters of the Point-cloud Fast Filter (paper 000, Sec. III). Heights are in the base frame (z = 0 on the floor); distances and angles around its z axis.
 
     PffParams(robot_height_m=0.4, fov_deg=180.0, T_base_sensor=travkit.make_pose(0, 0, 0.45))"""
-    def __init__(self, *, robot_height_m: float = ..., T_base_sensor: numpy.ndarray = ..., floor_tolerance_m: float = ..., min_obstacle_height_m: float = ..., hole_depth_m: float = ..., fov_deg: float = ..., resolution_deg: float = ..., range_min_m: float = ..., range_max_m: float = ..., detect_holes: bool = ..., min_hole_points: int = ..., wall_policy: StairWallPolicy = ..., fixed_wall_distance_m: float = ..., no_return: NoReturn = ..., intensity_field: str = ...) -> None:
+    def __init__(self, *, robot_height_m: float = ..., T_base_sensor: numpy.ndarray = ..., floor_tolerance_m: float = ..., min_obstacle_height_m: float = ..., hole_depth_m: float = ..., fov_deg: float = ..., resolution_deg: float = ..., range_min_m: float = ..., range_max_m: float = ..., detect_holes: bool = ..., min_hole_points: int = ..., ground_slope_deg: float = ..., blind_hole_depth_m: float = ..., skip_blind_zone_rays: bool = ..., wall_policy: StairWallPolicy = ..., fixed_wall_distance_m: float = ..., no_return: NoReturn = ..., intensity_field: str = ...) -> None:
         """Builds the parameters from their defaults and the given fields, then checks them.
 
 Raises travkit.Error naming the first field out of its range, TypeError for an unknown name."""
@@ -108,6 +108,21 @@ Raises travkit.Error naming the first field out of its range, TypeError for an u
         """hole points a bin needs before it gets a wall, >= 1"""
     @min_hole_points.setter
     def min_hole_points(self, value: int) -> None: ...
+    @property
+    def ground_slope_deg(self) -> float:
+        """[deg] ground falling away this steeply from the bin's last floor return is ground, not a hole, in [0, 45)"""
+    @ground_slope_deg.setter
+    def ground_slope_deg(self, value: float) -> None: ...
+    @property
+    def blind_hole_depth_m(self) -> float:
+        """[m] with no floor return before a hole, only points deeper than this make a wall, >= hole_depth_m"""
+    @blind_hole_depth_m.setter
+    def blind_hole_depth_m(self, value: float) -> None: ...
+    @property
+    def skip_blind_zone_rays(self) -> bool:
+        """rays crossing the floor plane nearer than any floor return of the frame do not vote"""
+    @skip_blind_zone_rays.setter
+    def skip_blind_zone_rays(self, value: bool) -> None: ...
     @property
     def wall_policy(self) -> StairWallPolicy:
         """StairWallPolicy without floor seen before the hole"""
@@ -172,6 +187,21 @@ class FrameStats:
     def wall_bins(self) -> int:
         """bins whose range is a virtual wall"""
     @property
+    def walls_at_floor_border(self) -> int:
+        """of wall_bins: at the last floor return before the hole"""
+    @property
+    def walls_without_floor(self) -> int:
+        """of wall_bins: no floor seen before a hole deeper than blind_hole_depth_m"""
+    @property
+    def shallow_holes_ignored(self) -> int:
+        """hole bins with no floor seen and no point deeper than blind_hole_depth_m: no wall"""
+    @property
+    def hole_points_on_slope(self) -> int:
+        """points below the band within the ground slope allowance"""
+    @property
+    def hole_points_in_blind_zone(self) -> int:
+        """points below the band whose rays crossed the floor nearer than any floor return"""
+    @property
     def filled_bins(self) -> int:
         """bins with a range (obstacle or wall)"""
     def as_dict(self) -> dict: ...
@@ -207,6 +237,36 @@ Members:
     @property
     def value(self) -> int: ...
 
+class WallReason:
+    """What the stair rule decided for one beam.
+
+Members:
+
+  NONE : not a hole bin
+
+  FLOOR_BORDER : wall at the last floor return before the hole
+
+  NO_FLOOR_FIXED : no floor before a deep hole: wall at fixed_wall_distance_m
+
+  NO_FLOOR_CROSSING : no floor before a deep hole: wall where its rays cross the floor plane
+
+  SHALLOW_IGNORED : hole bin with no floor before it and nothing deeper than blind_hole_depth_m: no wall
+
+  OBSTACLE_NEARER : a wall was due but an obstacle is nearer"""
+    NONE: typing.ClassVar[WallReason]
+    FLOOR_BORDER: typing.ClassVar[WallReason]
+    NO_FLOOR_FIXED: typing.ClassVar[WallReason]
+    NO_FLOOR_CROSSING: typing.ClassVar[WallReason]
+    SHALLOW_IGNORED: typing.ClassVar[WallReason]
+    OBSTACLE_NEARER: typing.ClassVar[WallReason]
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
 NO_POINT: int
 VIRTUAL_WALL: int
 class Filter:
@@ -231,6 +291,9 @@ gravity: accelerometer reading at rest in the sensor frame (pointing up, any uni
     @property
     def winners(self) -> numpy.ndarray:
         """uint32 per beam: index of the input point that gave its range, or NO_POINT / VIRTUAL_WALL. A read-only view, overwritten by the next process()"""
+    @property
+    def wall_reasons(self) -> numpy.ndarray:
+        """uint8 per beam: the WallReason of the stair rule, a read-only view overwritten by the next process()"""
     @property
     def T_base_scan(self) -> numpy.ndarray:
         """4 x 4 pose of the scan frame in the base frame (the sensor's footprint)"""
@@ -257,8 +320,210 @@ depth: uint16 in units of intrinsics.depth_scale (millimetres for 0.001) or floa
     def winners(self) -> numpy.ndarray:
         """uint32 per beam: row-major pixel index that gave its range, or NO_POINT / VIRTUAL_WALL"""
     @property
+    def wall_reasons(self) -> numpy.ndarray:
+        """uint8 per beam: the WallReason of the stair rule"""
+    @property
     def T_base_scan(self) -> numpy.ndarray:
         """4 x 4 pose of the scan frame in the base frame"""
 
 def to_scan_vector(scan: travkit.LaserScan, resolution_deg: float) -> numpy.ndarray:
     """The paper's ScanVector of a scan (float32)."""
+
+class FloorCalibrationParams:
+    """Where to look for the floor in a frame and how to fit it; directions in the sensor frame, distances in metres, angles in degrees."""
+    def __init__(self, *, up_in_sensor: numpy.ndarray = ..., forward_in_sensor: numpy.ndarray = ..., max_tilt_deg: float = ..., gravity_tolerance_deg: float = ..., min_height_m: float = ..., max_height_m: float = ..., min_range_m: float = ..., max_range_m: float = ..., inlier_distance_m: float = ..., iterations: int = ..., max_samples: int = ..., lowest_plane_share: float = ..., min_inliers: int = ..., seed: int = ...) -> None:
+        """Builds the parameters from their defaults and the given fields, then checks them.
+
+Raises travkit.Error naming the first field out of its range, TypeError for an unknown name."""
+    @property
+    def up_in_sensor(self) -> numpy.ndarray:
+        """roughly up in the sensor frame: (0, 0, 1) for an upright LiDAR, (0, -1, 0) for an optical frame"""
+    @up_in_sensor.setter
+    def up_in_sensor(self, value: numpy.ndarray) -> None: ...
+    @property
+    def forward_in_sensor(self) -> numpy.ndarray:
+        """the sensor direction that becomes the base's +x once levelled: (1, 0, 0) or (0, 0, 1) for an optical frame"""
+    @forward_in_sensor.setter
+    def forward_in_sensor(self, value: numpy.ndarray) -> None: ...
+    @property
+    def max_tilt_deg(self) -> float:
+        """[deg] largest angle of the floor's normal from up"""
+    @max_tilt_deg.setter
+    def max_tilt_deg(self, value: float) -> None: ...
+    @property
+    def gravity_tolerance_deg(self) -> float:
+        """[deg] with a gravity vector, the normal lies this close to it"""
+    @gravity_tolerance_deg.setter
+    def gravity_tolerance_deg(self, value: float) -> None: ...
+    @property
+    def min_height_m(self) -> float:
+        """[m] the floor is at least this far below"""
+    @min_height_m.setter
+    def min_height_m(self, value: float) -> None: ...
+    @property
+    def max_height_m(self) -> float:
+        """[m] and at most this far"""
+    @max_height_m.setter
+    def max_height_m(self, value: float) -> None: ...
+    @property
+    def min_range_m(self) -> float:
+        """[m] nearer points are not used"""
+    @min_range_m.setter
+    def min_range_m(self, value: float) -> None: ...
+    @property
+    def max_range_m(self) -> float:
+        """[m] farther points are not used"""
+    @max_range_m.setter
+    def max_range_m(self, value: float) -> None: ...
+    @property
+    def inlier_distance_m(self) -> float:
+        """[m] a point this close supports a plane"""
+    @inlier_distance_m.setter
+    def inlier_distance_m(self, value: float) -> None: ...
+    @property
+    def iterations(self) -> int:
+        """RANSAC hypotheses"""
+    @iterations.setter
+    def iterations(self, value: int) -> None: ...
+    @property
+    def max_samples(self) -> int:
+        """points the fit uses at most"""
+    @max_samples.setter
+    def max_samples(self, value: int) -> None: ...
+    @property
+    def lowest_plane_share(self) -> float:
+        """a lower parallel plane with this share of the best plane's support is the floor"""
+    @lowest_plane_share.setter
+    def lowest_plane_share(self, value: float) -> None: ...
+    @property
+    def min_inliers(self) -> int:
+        """fewer supporting points is no floor"""
+    @min_inliers.setter
+    def min_inliers(self, value: int) -> None: ...
+    @property
+    def seed(self) -> int:
+        """RANSAC draws: the same cloud and seed give the same plane"""
+    @seed.setter
+    def seed(self, value: int) -> None: ...
+    def __repr__(self) -> str: ...
+    def as_dict(self) -> dict:
+        """Every field by name."""
+    def __eq__(self, arg0: typing.Any) -> bool: ...
+    def validate(self) -> None:
+        """Raises travkit.Error naming the first field out of its range."""
+
+class FloorPlane:
+    """The floor plane n . p + offset = 0 in the sensor frame (n up, unit) and what it means for PFF: the sensor's height, roll and pitch, and the fit's quality."""
+    def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> typing.Any: ...
+    @property
+    def found(self) -> bool: ...
+    @property
+    def normal(self) -> numpy.ndarray:
+        """unit normal in the sensor frame, pointing up"""
+    @property
+    def offset_m(self) -> float:
+        """[m] the plane's offset (= height_m)"""
+    @property
+    def height_m(self) -> float:
+        """[m] the sensor above the floor: PFF's h_f"""
+    @property
+    def roll_deg(self) -> float:
+        """[deg] against the nominal mounting, right side down > 0"""
+    @property
+    def pitch_deg(self) -> float:
+        """[deg] against the nominal mounting, nose down > 0"""
+    @property
+    def tilt_deg(self) -> float:
+        """[deg] angle between the normal and the nominal up"""
+    @property
+    def inliers(self) -> int:
+        """points within inlier_distance_m of the plane"""
+    @property
+    def candidates(self) -> int:
+        """points the fit looked at"""
+    @property
+    def inlier_share(self) -> float:
+        """inliers / candidates"""
+    @property
+    def rms_m(self) -> float:
+        """[m] RMS distance of the inliers"""
+    def T_base_sensor(self, forward_in_sensor: numpy.ndarray, yaw_rad: float = ...) -> numpy.ndarray:
+        """4 x 4 levelled sensor pose for PffParams.T_base_sensor (origin on the floor under the sensor)"""
+    def __repr__(self) -> str: ...
+
+class FloorCalibrator:
+    """Finds the floor in one frame: RANSAC (MSAC scores) over near-horizontal planes below the sensor, the lowest well-supported one, refined by least squares."""
+    def __init__(self, params: FloorCalibrationParams = ...) -> None:
+        """Raises travkit.Error when params.validate() does."""
+    def fit(self, points: typing.Any, gravity: typing.Optional[numpy.ndarray] = ...) -> FloorPlane:
+        """The floor of a cloud (float32/float64 (N, >= 3) or structured x, y, z, in place). gravity: an accelerometer at rest in the sensor frame (pointing up): the normal is looked for near it. The GIL is released while it runs."""
+    def fit_depth(self, depth: numpy.ndarray, intrinsics: travkit.sensors.PinholeIntrinsics, gravity: typing.Optional[numpy.ndarray] = ...) -> FloorPlane:
+        """The floor of a depth image (uint16 in units of depth_scale, or float32 [m]) in the camera's optical frame: set up_in_sensor (0, -1, 0) and forward_in_sensor (0, 0, 1) in the params."""
+    @property
+    def params(self) -> FloorCalibrationParams: ...
+
+def calibrate_floor(points: typing.Any, params: FloorCalibrationParams = ..., gravity: typing.Optional[numpy.ndarray] = ...) -> FloorPlane:
+    """One-shot FloorCalibrator(params).fit(points, gravity)."""
+
+def with_floor(params: PffParams, floor: FloorPlane, forward_in_sensor: numpy.ndarray, yaw_rad: float = ...) -> PffParams:
+    """PffParams with T_base_sensor from a found floor (unchanged when none was found)."""
+
+class FloorTrackerParams:
+    """How FloorTracker follows the floor over frames."""
+    def __init__(self, *, calibration: FloorCalibrationParams = ..., band_m: float = ..., smoothing: float = ..., min_support_share: float = ..., max_step_deg: float = ..., max_step_m: float = ..., lost_frames: int = ...) -> None:
+        """Builds the parameters from their defaults and the given fields, then checks them.
+
+Raises travkit.Error naming the first field out of its range, TypeError for an unknown name."""
+    @property
+    def calibration(self) -> FloorCalibrationParams:
+        """FloorCalibrationParams of the full fits"""
+    @calibration.setter
+    def calibration(self, value: FloorCalibrationParams) -> None: ...
+    @property
+    def band_m(self) -> float:
+        """[m] points this close to the last plane feed the update"""
+    @band_m.setter
+    def band_m(self, value: float) -> None: ...
+    @property
+    def smoothing(self) -> float:
+        """share of each frame's fit in the estimate, in (0, 1]"""
+    @smoothing.setter
+    def smoothing(self, value: float) -> None: ...
+    @property
+    def min_support_share(self) -> float:
+        """below this share of the last full fit's inliers the floor is searched again"""
+    @min_support_share.setter
+    def min_support_share(self, value: float) -> None: ...
+    @property
+    def max_step_deg(self) -> float:
+        """[deg] a larger jump of the normal is not believed"""
+    @max_step_deg.setter
+    def max_step_deg(self, value: float) -> None: ...
+    @property
+    def max_step_m(self) -> float:
+        """[m] a larger jump of the height is not believed"""
+    @max_step_m.setter
+    def max_step_m(self, value: float) -> None: ...
+    @property
+    def lost_frames(self) -> int:
+        """consecutive lost frames before a full fit"""
+    @lost_frames.setter
+    def lost_frames(self, value: int) -> None: ...
+    def __repr__(self) -> str: ...
+    def as_dict(self) -> dict:
+        """Every field by name."""
+    def __eq__(self, arg0: typing.Any) -> bool: ...
+    def validate(self) -> None:
+        """Raises travkit.Error naming the first field out of its range."""
+
+class FloorTracker:
+    """Keeps the floor current over frames: one pass per frame near the last plane, a full fit when it is lost."""
+    def __init__(self, params: FloorTrackerParams = ...) -> None: ...
+    def update(self, points: typing.Any) -> FloorPlane:
+        """Updates the estimate with one cloud and returns it (found is False until a first fit)."""
+    @property
+    def plane(self) -> FloorPlane: ...
+    @property
+    def full_fits(self) -> int: ...
+    @property
+    def frames(self) -> int: ...

@@ -109,18 +109,19 @@ TEST_CASE("real stair racer: 33 climbs of 42 floors and 33 rides down, logged ev
     if (e.height_change_m > 100.0) climbs.push_back(e);
     if (e.height_change_m < -100.0) descents.push_back(e);
   }
-  // 42 floors of the Marriott Warsaw: 1,566 Pa between bottom and top, about 131 m.
+  // 42 floors of the Marriott Warsaw, 136.5 m by the author's README
+  // (tests/data/README.md): 1,566 Pa between bottom and top.
   REQUIRE(climbs.size() == 33);
   REQUIRE(descents.size() == 33);
   std::map<int, int> tops, bottoms;
   for (const auto& c : climbs) {
     CHECK(c.kind == TransitionKind::kStairs);
-    CHECK(c.height_change_m == Approx(131.0).epsilon(0.1));
+    CHECK(c.height_change_m == Approx(136.5).epsilon(0.1));
     ++tops[c.to_floor];
   }
   for (const auto& d : descents) {
     CHECK(d.kind == TransitionKind::kElevator);
-    CHECK(d.height_change_m == Approx(-131.0).epsilon(0.1));
+    CHECK(d.height_change_m == Approx(-136.5).epsilon(0.1));
     ++bottoms[d.to_floor];
   }
   // Every climb ends on one top floor and every ride on one bottom floor:
