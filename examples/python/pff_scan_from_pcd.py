@@ -26,9 +26,12 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
 
     cloud = travkit.io.read_pcd(str(pathlib.Path(args.data) / "vlp16_indoor_room.pcd"))  # structured: x, y, z, ...
-    # The sensor stands 4.6 cm above the surface its lowest rings see; h_r = 0.40 m.
-    params = travkit.pff.PffParams.with_sensor_height(0.046)
-    params.robot_height_m = 0.40
+    # The mounting from the data: the floor plane, the sensor's height above it
+    # (4.4 cm: the VLP-16 stands on the floor), roll and pitch; h_r = 0.40 m.
+    floor = travkit.pff.calibrate_floor(cloud)
+    print(f"floor {floor.height_m:.3f} m below the sensor, roll {floor.roll_deg:.2f} deg, "
+          f"pitch {floor.pitch_deg:.2f} deg, {floor.inliers} of {floor.candidates} points")
+    params = travkit.pff.with_floor(travkit.pff.PffParams(robot_height_m=0.40), floor, (1.0, 0.0, 0.0))
     pff = travkit.pff.Filter(params)
     scan = pff.process(cloud)  # the array is read in place
     hits = scan.hits()
