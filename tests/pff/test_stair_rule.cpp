@@ -125,7 +125,8 @@ TEST_CASE("stair rule: a kerb is walled at its edge, a 5 deg ramp is not", "[pff
     const double to_edge = 2.0 / std::cos(a);
     if (std::cos(a) > 0.0 && to_edge < 2.5) {
       ++kerb_beams;
-      if (reasons[b] == WallReason::kFloorBorder && scan.ranges[b] > to_edge - 0.35 && scan.ranges[b] <= to_edge + 0.08)
+      const double range = double(scan.ranges[b]);
+      if (reasons[b] == WallReason::kFloorBorder && range > to_edge - 0.35 && range <= to_edge + 0.08)
         ++walled_at_kerb;
     }
     // Beams towards the ramp (y in [3, 6], x in [2, 3.7]).
