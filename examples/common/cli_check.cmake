@@ -142,7 +142,7 @@ if(MODE STREQUAL "inputs")
   _cli_floats("${OUT}/xyz48.bin" 2.2 1.1 0.3 -1.1 2.2 0.3 2.2 -1.1 0.3 1.1 2.2 -1.1)
   # Four x y z intensity ring records (20 bytes each): 80 bytes, which 16-byte
   # KITTI records would also fill.
-  _cli_floats("${OUT}/xyzir80.bin" 2.2 1.1 0.3 7 1 -1.1 2.2 0.3 7 2 2.2 -1.1 0.3 7 3 1.1 2.2 0.4 7 4)
+  _cli_floats("${OUT}/xyzir80.bin" 2.2 1.1 0.3 1.1 1.1 -1.1 2.2 0.3 1.1 2.2 2.2 -1.1 0.3 1.1 0.3 1.1 2.2 0.3 1.1 -1.1)
   _cli_carmen_logs("${OUT}" "${DATA}")
   return()
 endif()
