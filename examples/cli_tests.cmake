@@ -93,7 +93,7 @@ travkit_cli_test(cli_pff_scan_bin_not_guessed EXIT 2
                  STDERR "'xyzir80.bin' is ambiguous: its 80 bytes fit 16-byte KITTI records .* say --format kitti"
                  COMMAND pff_scan --input xyzir80.bin)
 travkit_cli_test(cli_pff_scan_bin_fields EXIT 0 STDOUT_NOT "5 points"
-                 COMMAND pff_scan --input xyzir80.bin --format bin --fields x,y,z,i,ring --sensor-height 0.2 --runs 1)
+                 COMMAND pff_scan --input xyzir80.bin --format bin --fields x,y,z,i,ring --sensor-height 0.05 --runs 1)
 travkit_cli_test(cli_pff_scan_bin_needs_fields EXIT 2 STDERR "^pff_scan: --format bin needs --fields"
                  COMMAND pff_scan --input xyzir80.bin --format bin)
 travkit_cli_test(cli_pff_scan_bin_record_size EXIT 2 STDERR "80 bytes is not a multiple of the 24-byte record"

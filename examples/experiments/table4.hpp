@@ -50,6 +50,13 @@ struct Table4Options {
   /// Keep PFF's virtual walls in a hazard layer merged into each PFF map
   /// (see mapping::mark_hits): near a stairwell the VLP-16 cannot see it.
   bool keep_stair_walls = true;
+  /// PFF's stair rule as paper 000 has it: every point below the floor band
+  /// votes (ground_slope_deg 0, blind_hole_depth_m = hole_depth_m, blind-zone
+  /// rays vote). The default rule's 5 deg ground slope allowance cannot tell
+  /// a stairwell's first steps from falling ground along the grazing rays of
+  /// a VLP-16 25 cm up (docs/pff.md, "The stair rule", limits): with it the
+  /// robot's map runs 1.3 m^2 into the stairwell of this route.
+  bool paper_stair_rule = true;
   /// [m] only walls nearer than this, and not at PFF's fixed distance, are
   /// kept: PFF puts a wall on the last
   /// floor return before the hole, which from farther away can lie a whole
@@ -204,6 +211,11 @@ inline Table4Map score(std::string sensor, std::optional<int> h_r_cm, mapping::O
   for (const float h_r : options.robot_heights_m) {
     pff::PffParams params = pff::PffParams::with_sensor_height(options.vlp16_height_m);
     params.robot_height_m = h_r;
+    if (options.paper_stair_rule) {
+      params.ground_slope_deg = 0.0f;
+      params.blind_hole_depth_m = params.hole_depth_m;
+      params.skip_blind_zone_rays = false;
+    }
     filters.emplace_back(params);
   }
   sensors::Vlp16Params vlp16;

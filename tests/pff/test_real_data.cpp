@@ -211,12 +211,23 @@ TEST_CASE("real VLP-16 frame: PFF with h_f from the data's support surface", "[p
     CHECK(s.hole_points == hole);
   }
 
-  SECTION("with holes on, the edge of the support surface closes bins with virtual walls") {
-    // Behind the sensor the returns reach down to -0.71 m: for a robot on
-    // this surface that is a drop, and PFF walls it off. A wall only ever
-    // shortens a bin, and it stands where the surface was last seen or
-    // (no surface seen in that bin) where the ray into the drop crossed it.
-    Filter filter(params);
+  SECTION("with holes on: no wall by default; the paper's rule walls the reflections, only ever shortening a bin") {
+    // Behind the sensor the returns reach down to -0.71 m. Their rays meet
+    // the floor inside the sensor's minimum range (nearer than any floor
+    // return of the frame): reflections in the polished floor, which the
+    // default stair rule sets aside (test_floor_calibration_real.cpp).
+    Filter by_default(params);
+    by_default.process(cloud);
+    CHECK(by_default.stats().wall_bins == 0);
+    CHECK(by_default.stats().hole_points_in_blind_zone > 500);
+    // The paper's rule takes them for a drop. A wall only ever shortens a
+    // bin, and it stands where the surface was last seen or (no surface
+    // seen in that bin) at the fixed distance.
+    PffParams paper = params;
+    paper.ground_slope_deg = 0.0f;
+    paper.blind_hole_depth_m = paper.hole_depth_m;
+    paper.skip_blind_zone_rays = false;
+    Filter filter(paper);
     const LaserScan& scan = filter.process(cloud);
     PffParams plain = params;
     plain.detect_holes = false;
