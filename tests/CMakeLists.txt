@@ -35,9 +35,12 @@ file(GLOB_RECURSE TRAVKIT_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/floors/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/exploration/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/localization/*.cpp)
-# The PNG reader links libpng: its tests are a target of their own, below.
+     ${CMAKE_CURRENT_SOURCE_DIR}/localization/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/ros/*.cpp)
+# The PNG reader links libpng: its tests are a target of their own, below;
+# so are the ROS adapters' tests over Debian's ROS 1 message headers.
 list(FILTER TRAVKIT_TEST_SOURCES EXCLUDE REGEX "/(io/test_png_depth|pff/test_floor_calibration_png)\\.cpp$")
+list(FILTER TRAVKIT_TEST_SOURCES EXCLUDE REGEX "/ros/ros1/")
 
 add_executable(travkit_tests ${TRAVKIT_TEST_SOURCES} test_all_headers.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/all_sim_headers.cpp $<TARGET_OBJECTS:travkit_block_headers>)
@@ -66,6 +69,16 @@ if(TARGET travkit::png)
   target_link_libraries(travkit_png_tests PRIVATE travkit::png travkit_warnings travkit_catch_main)
   target_compile_definitions(travkit_png_tests PRIVATE TRAVKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   catch_discover_tests(travkit_png_tests)
+endif()
+
+# The ROS adapters (include/travkit/ros) over the real ROS 1 message types,
+# when Debian's roscpp and message packages are installed (cmake/travkitRos.cmake);
+# the same tests run over ROS 2-shaped structs in travkit_tests.
+if(TARGET PkgConfig::TRAVKIT_ROS1_MSGS)
+  add_executable(travkit_ros1_message_tests ros/ros1/test_ros1_messages.cpp)
+  target_link_libraries(travkit_ros1_message_tests PRIVATE travkit::travkit PkgConfig::TRAVKIT_ROS1_MSGS
+                        travkit_warnings travkit_catch_main)
+  catch_discover_tests(travkit_ros1_message_tests TEST_PREFIX "ros1: " PROPERTIES LABELS ros)
 endif()
 
 # Every ```cpp block of README.md and docs/*.md, compiled (tests/docs/CMakeLists.txt).
