@@ -86,8 +86,12 @@ endif()
 # interpreter whose numpy the tests use.
 include(cmake/travkitPython.cmake)
 
+# ROS 1 (Debian's roscpp): the ROS 1 message tests and, behind
+# TRAVKIT_BUILD_ROS, the nodes of ros/travkit_ros; never part of the install.
+include(cmake/travkitRos.cmake)
+
 if(TRAVKIT_BUILD_TESTS OR TRAVKIT_BUILD_BENCHMARKS OR TRAVKIT_BUILD_EXAMPLES OR TRAVKIT_BUILD_SOAK
-   OR TRAVKIT_BUILD_PYTHON)
+   OR TRAVKIT_BUILD_PYTHON OR TRAVKIT_BUILD_ROS)
   include(cmake/travkitWarnings.cmake)
 endif()
 
@@ -106,6 +110,9 @@ if(TRAVKIT_BUILD_SOAK)
 endif()
 if(TRAVKIT_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+if(TRAVKIT_BUILD_ROS)
+  add_subdirectory(ros/travkit_ros)
 endif()
 
 # The API reference (target `docs`, when Doxygen is found); only at the top

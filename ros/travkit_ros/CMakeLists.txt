@@ -1,0 +1,57 @@
+# travkit_ros: ROS 1 nodes over travkit's header-only library. Builds three ways:
+#   - inside travkit's build (TRAVKIT_BUILD_ROS, add_subdirectory from the top level),
+#   - alone with plain CMake:  cmake -S ros/travkit_ros -B build/ros  (finds an
+#     installed travkit, or this repository's sources two levels up),
+#   - in a catkin workspace (catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3).
+# Never part of travkit's header-only install.
+cmake_minimum_required(VERSION 3.16)
+project(travkit_ros LANGUAGES CXX)
+
+if(NOT TARGET travkit::travkit)
+  find_package(travkit QUIET)
+  if(NOT travkit_FOUND)
+    # This repository's own headers; travkit is not the top level here, so
+    # its tests, examples and ROS nodes stay off.
+    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. ${CMAKE_CURRENT_BINARY_DIR}/travkit EXCLUDE_FROM_ALL)
+  endif()
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TRAVKIT_ROS_ROSCPP REQUIRED IMPORTED_TARGET roscpp sensor_msgs)
+
+if(CATKIN_DEVEL_PREFIX)  # set by catkin_make / catkin build
+  find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs)
+  catkin_package(CATKIN_DEPENDS roscpp sensor_msgs)
+endif()
+
+foreach(_node IN ITEMS pff_cloud_to_scan pff_depth_to_scan)
+  add_executable(${_node} src/${_node}.cpp)
+  target_link_libraries(${_node} PRIVATE travkit::travkit PkgConfig::TRAVKIT_ROS_ROSCPP)
+  if(TARGET travkit_warnings)
+    target_link_libraries(${_node} PRIVATE travkit_warnings)
+  endif()
+  if(CATKIN_DEVEL_PREFIX)
+    install(TARGETS ${_node} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  endif()
+endforeach()
+if(CATKIN_DEVEL_PREFIX)
+  install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endif()
+
+# The test against a real roscore (label ros): bags of nothing, messages
+# built from the bundled data, published to the nodes, compared with the
+# library's own result (scan_reference) bit for bit. Skipped (exit 77) when
+# roscore or rospy is missing.
+option(TRAVKIT_ROS_BUILD_TESTS "Build and register the nodes' test against a real roscore" ON)
+if(TRAVKIT_ROS_BUILD_TESTS)
+  enable_testing()
+  add_executable(travkit_ros_scan_reference test/scan_reference.cpp)
+  target_link_libraries(travkit_ros_scan_reference PRIVATE travkit::travkit)
+  if(TARGET travkit_warnings)
+    target_link_libraries(travkit_ros_scan_reference PRIVATE travkit_warnings)
+  endif()
+  add_test(NAME ros_nodes_against_roscore
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/roscore_test.sh $<TARGET_FILE_DIR:pff_cloud_to_scan>
+                   $<TARGET_FILE:travkit_ros_scan_reference> ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data)
+  set_tests_properties(ros_nodes_against_roscore PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 240)
+endif()

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>travkit_ros</name>
+  <version>0.1.0</version>
+  <description>
+    ROS 1 nodes over travkit's Point-cloud Fast Filter: pff_cloud_to_scan (PointCloud2 to LaserScan,
+    in place of pointcloud_to_laserscan) and pff_depth_to_scan (depth Image + CameraInfo to LaserScan,
+    in place of depthimage_to_laserscan). See docs/ros.md.
+  </description>
+  <maintainer email="travkit@example.invalid">travkit</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+</package>

@@ -1,0 +1,117 @@
+#pragma once
+// Parameter reading shared by the nodes: typed reads that fail loudly on a
+// wrong type, the sensor pose and PFF's stair-rule parameters, and a check
+// that names private parameters nobody reads (typos).
+#include <cstdio>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+
+#include "travkit/core/pose.hpp"
+#include "travkit/pff/params.hpp"
+
+namespace travkit_ros {
+
+/// Thrown for a parameter the node cannot use; main() reports it and exits 2.
+struct ParameterError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads the node's private parameters, remembering each name it asked for.
+class Parameters {
+ public:
+  explicit Parameters(const ::ros::NodeHandle& private_nh) : nh_(private_nh) {}
+
+  /// The value of ~name, or `fallback` when unset.
+  /// \throw ParameterError when it is set with another type.
+  template <class T>
+  T get(const std::string& name, const T& fallback) {
+    known_.insert(name);
+    if (!nh_.hasParam(name)) return fallback;
+    T value{};
+    if (!nh_.getParam(name, value)) {
+      throw ParameterError("parameter ~" + name + " has the wrong type (expected " + type_name(value) + ")");
+    }
+    return value;
+  }
+  float get_float(const std::string& name, float fallback) {
+    return static_cast<float>(get<double>(name, double(fallback)));
+  }
+  /// \throw ParameterError for a negative value.
+  std::uint32_t get_count(const std::string& name, std::uint32_t fallback) {
+    const int value = get<int>(name, static_cast<int>(fallback));
+    if (value < 0) throw ParameterError("parameter ~" + name + " = " + std::to_string(value) + " must be >= 0");
+    return static_cast<std::uint32_t>(value);
+  }
+
+  /// The private parameters that are set but that no get() asked for.
+  [[nodiscard]] std::vector<std::string> unknown() const {
+    std::vector<std::string> names, out;
+    ::ros::param::getParamNames(names);
+    const std::string prefix = nh_.getNamespace() + "/";
+    for (const std::string& full : names) {
+      if (full.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string name = full.substr(prefix.size());
+      if (name.find('/') == std::string::npos && known_.count(name) == 0) out.push_back(name);
+    }
+    return out;
+  }
+
+ private:
+  static std::string type_name(double) { return "a number"; }
+  static std::string type_name(int) { return "an integer"; }
+  static std::string type_name(bool) { return "true or false"; }
+  static std::string type_name(const std::string&) { return "a string"; }
+
+  ::ros::NodeHandle nh_;
+  std::set<std::string> known_;
+};
+
+/// The sensor's pose in the base frame: sensor_x, sensor_y, sensor_height
+/// [m] and sensor_roll, sensor_pitch, sensor_yaw [rad], applied as
+/// Rz(yaw) Ry(pitch) Rx(roll) (REP 103): pitch > 0 turns the sensor's +x
+/// down towards the floor.
+inline travkit::Pose3d read_sensor_pose(Parameters& p, double default_height_m) {
+  return travkit::make_pose<double>(p.get<double>("sensor_x", 0.0), p.get<double>("sensor_y", 0.0),
+                                    p.get<double>("sensor_height", default_height_m), p.get<double>("sensor_roll", 0.0),
+                                    p.get<double>("sensor_pitch", 0.0), p.get<double>("sensor_yaw", 0.0));
+}
+
+/// PFF's floor band and stair rule, with pff::PffParams' defaults.
+inline void read_stair_params(Parameters& p, travkit::pff::PffParams& pff) {
+  pff.floor_tolerance_m = p.get_float("floor_tolerance", pff.floor_tolerance_m);
+  pff.detect_holes = p.get<bool>("detect_stairs", pff.detect_holes);
+  pff.hole_depth_m = p.get_float("hole_depth", pff.hole_depth_m);
+  pff.min_hole_points = p.get_count("min_hole_points", pff.min_hole_points);
+  pff.ground_slope_deg = p.get_float("ground_slope_deg", pff.ground_slope_deg);
+  pff.blind_hole_depth_m = p.get_float("blind_hole_depth", pff.blind_hole_depth_m);
+  pff.skip_blind_zone_rays = p.get<bool>("skip_blind_zone_rays", pff.skip_blind_zone_rays);
+  const std::string policy = p.get<std::string>("wall_policy", "fixed");
+  if (policy == "fixed") {
+    pff.wall_policy = travkit::pff::StairWallPolicy::kFixedDistance;
+  } else if (policy == "crossing") {
+    pff.wall_policy = travkit::pff::StairWallPolicy::kAtFloorCrossing;
+  } else {
+    throw ParameterError("parameter ~wall_policy = '" + policy + "' must be 'fixed' or 'crossing'");
+  }
+  pff.fixed_wall_distance_m = p.get_float("fixed_wall_distance", pff.fixed_wall_distance_m);
+}
+
+/// Per-message processing time, summed for the periodic and final reports.
+struct Timing {
+  std::uint64_t frames = 0;
+  std::uint64_t dropped = 0;
+  double total_ms = 0.0;
+  double max_ms = 0.0;
+  void add(double ms) {
+    ++frames;
+    total_ms += ms;
+    max_ms = ms > max_ms ? ms : max_ms;
+  }
+  [[nodiscard]] double mean_ms() const { return frames == 0 ? 0.0 : total_ms / double(frames); }
+};
+
+}  // namespace travkit_ros

@@ -1,0 +1,143 @@
+// pff_cloud_to_scan: sensor_msgs/PointCloud2 on `cloud_in` -> sensor_msgs/LaserScan
+// on `scan`, in place of pointcloud_to_laserscan, through travkit's PFF
+// (travkit::ros::CloudToScan). Parameters and their units: docs/ros.md.
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include "node_params.hpp"
+#include "travkit/ros/cloud_to_scan.hpp"
+#include "travkit/ros/floors.hpp"
+#include "travkit/ros/laser_scan.hpp"
+#include "travkit/ros/pointcloud2.hpp"
+
+namespace {
+
+struct Config {
+  travkit::ros::CloudToScanParams scan;
+  std::string output_frame_id;  ///< "" = the cloud's frame
+  bool use_imu = false;
+  double imu_max_age_s = 0.5;
+  int queue_size = 2;
+  double report_period_s = 0.0;
+};
+
+Config read_config(travkit_ros::Parameters& p) {
+  Config c;
+  travkit::ros::CloudToScanParams& s = c.scan;
+  if (!p.get<std::string>("target_frame", "").empty()) {
+    throw travkit_ros::ParameterError(
+        "parameter ~target_frame is not supported (no tf): give the sensor's pose in the base frame with "
+        "~sensor_x, ~sensor_y, ~sensor_height, ~sensor_roll, ~sensor_pitch, ~sensor_yaw and set "
+        "~output_frame_id");
+  }
+  (void)p.get<double>("transform_tolerance", 0.01);  // meaningful with target_frame only
+  const int concurrency = p.get<int>("concurrency_level", 1);
+  if (concurrency != 1) ROS_WARN("pff_cloud_to_scan: ~concurrency_level = %d: one cloud is filtered at a time", concurrency);
+  s.min_height = p.get<double>("min_height", s.min_height);
+  s.max_height = p.get<double>("max_height", s.max_height);
+  s.angle_min = p.get<double>("angle_min", s.angle_min);
+  s.angle_max = p.get<double>("angle_max", s.angle_max);
+  s.angle_increment = p.get<double>("angle_increment", s.angle_increment);
+  s.scan_time = p.get<double>("scan_time", s.scan_time);
+  s.range_min = p.get<double>("range_min", s.range_min);
+  s.range_max = p.get<double>("range_max", s.range_max);
+  s.use_inf = p.get<bool>("use_inf", s.use_inf);
+  s.inf_epsilon = p.get<double>("inf_epsilon", s.inf_epsilon);
+  s.pff.T_base_sensor = travkit_ros::read_sensor_pose(p, 0.40);
+  travkit_ros::read_stair_params(p, s.pff);
+  s.pff.intensity_field = p.get<std::string>("intensity_field", "");
+  s.auto_floor = p.get<bool>("auto_floor", false);
+  c.output_frame_id = p.get<std::string>("output_frame_id", "");
+  c.use_imu = p.get<bool>("use_imu", false);
+  c.imu_max_age_s = p.get<double>("imu_max_age", c.imu_max_age_s);
+  c.queue_size = p.get<int>("queue_size", c.queue_size);
+  if (c.queue_size < 1) throw travkit_ros::ParameterError("parameter ~queue_size must be >= 1");
+  c.report_period_s = p.get<double>("report_period", c.report_period_s);
+  return c;
+}
+
+class CloudToScanNode {
+ public:
+  CloudToScanNode(::ros::NodeHandle& nh, const Config& config)
+      : config_(config), converter_(config.scan) {
+    publisher_ = nh.advertise<sensor_msgs::LaserScan>("scan", 10);
+    subscriber_ = nh.subscribe("cloud_in", static_cast<std::uint32_t>(config.queue_size), &CloudToScanNode::on_cloud, this);
+    if (config.use_imu) imu_subscriber_ = nh.subscribe("imu", 50, &CloudToScanNode::on_imu, this);
+  }
+
+  const travkit_ros::Timing& timing() const { return timing_; }
+
+ private:
+  void on_imu(const sensor_msgs::Imu::ConstPtr& message) { imu_ = travkit::ros::imu_sample(*message); }
+
+  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& message) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      const travkit::ros::PointCloud2MessageView cloud(*message);
+      const double stamp = travkit::ros::stamp_to_seconds(message->header.stamp);
+      const bool level = imu_ && std::abs(imu_->t_s - stamp) <= config_.imu_max_age_s;
+      const travkit::LaserScan& scan =
+          level ? converter_.process(cloud.view(), stamp, imu_->gravity_in_sensor()) : converter_.process(cloud.view(), stamp);
+      travkit::ros::to_scan_message(scan, config_.output_frame_id.empty() ? message->header.frame_id : config_.output_frame_id,
+                                    out_);
+      publisher_.publish(out_);
+    } catch (const travkit::Error& e) {
+      // A malformed cloud is the producer's bug: say so and keep running.
+      ++timing_.dropped;
+      ROS_ERROR_THROTTLE(1.0, "pff_cloud_to_scan: dropped a cloud from frame '%s': %s",
+                         message->header.frame_id.c_str(), e.what());
+      return;
+    }
+    timing_.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (config_.report_period_s > 0.0) {
+      ROS_INFO_THROTTLE(config_.report_period_s,
+                        "pff_cloud_to_scan: %llu clouds (%llu dropped), %.2f ms mean, %.2f ms max; last: %llu points, "
+                        "%u beams filled, %u virtual walls",
+                        static_cast<unsigned long long>(timing_.frames), static_cast<unsigned long long>(timing_.dropped),
+                        timing_.mean_ms(), timing_.max_ms, static_cast<unsigned long long>(converter_.stats().input_points),
+                        converter_.stats().filled_bins, converter_.stats().wall_bins);
+    }
+  }
+
+  Config config_;
+  travkit::ros::CloudToScan converter_;
+  std::optional<travkit::ros::ImuSample> imu_;
+  sensor_msgs::LaserScan out_;
+  travkit_ros::Timing timing_;
+  ::ros::Publisher publisher_;
+  ::ros::Subscriber subscriber_;
+  ::ros::Subscriber imu_subscriber_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::ros::init(argc, argv, "pff_cloud_to_scan");
+  ::ros::NodeHandle nh;
+  ::ros::NodeHandle private_nh("~");
+  std::optional<CloudToScanNode> node;
+  try {
+    travkit_ros::Parameters parameters(private_nh);
+    const Config config = read_config(parameters);
+    for (const std::string& name : parameters.unknown()) {
+      ROS_WARN("pff_cloud_to_scan: parameter ~%s is not one of this node's (a typo?); ignored", name.c_str());
+    }
+    node.emplace(nh, config);  // CloudToScan validates: travkit::Error names the parameter
+  } catch (const std::exception& e) {
+    ROS_FATAL("pff_cloud_to_scan: %s", e.what());
+    std::fprintf(stderr, "pff_cloud_to_scan: %s\n", e.what());
+    return 2;
+  }
+  ::ros::spin();
+  const travkit_ros::Timing& t = node->timing();
+  std::printf("pff_cloud_to_scan: %llu clouds, %llu dropped, processing %.3f ms mean, %.3f ms max\n",
+              static_cast<unsigned long long>(t.frames), static_cast<unsigned long long>(t.dropped), t.mean_ms(), t.max_ms);
+  return 0;
+}

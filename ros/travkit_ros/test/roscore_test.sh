@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# The nodes against a real roscore on a loopback port picked for this run:
+# parameter errors reported at start-up, then the bundled VLP-16 frame and
+# Kinect depth frame published through the master, every scan compared with
+# the library's own (publish_and_compare.py).
+#
+#   roscore_test.sh NODE_DIR REFERENCE_PROGRAM DATA_DIR
+#
+# Exit status: 0 passed, 1 failed, 77 skipped (no roscore or rospy: ctest's
+# SKIP_RETURN_CODE). Everything it starts runs under `timeout`, in a process
+# group of its own ended by its id on exit, so a hung node or master cannot
+# outlive the test or hold up CI.
+set -euo pipefail
+node_dir=$1
+reference=$2
+data_dir=$3
+here=$(cd "$(dirname "$0")" && pwd)
+python=/usr/bin/python3
+
+if ! command -v roscore >/dev/null 2>&1 || ! "$python" -c 'import rospy, rosgraph, sensor_msgs.msg' 2>/dev/null; then
+  echo "roscore_test: SKIP: roscore or rospy is not installed" \
+       "(apt-get install --no-install-recommends python3-roslaunch python3-rospy python3-sensor-msgs)"
+  exit 77
+fi
+
+scratch=$(mktemp -d)
+pids=()
+cleanup() {
+  local pid
+  for pid in "${pids[@]}"; do
+    kill -INT -- "-$pid" 2>/dev/null || true
+  done
+  for pid in "${pids[@]}"; do
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -KILL -- "-$pid" 2>/dev/null || true
+  done
+  rm -rf "$scratch"
+}
+trap cleanup EXIT
+
+# Starts "$@" in a new process group under a 120 s limit; its pid (= the
+# group's id) is appended to pids and left in $started.
+start() {
+  local log=$1
+  shift
+  setsid timeout 120 "$@" >"$log" 2>&1 &
+  started=$!
+  pids+=("$started")
+}
+
+port=$("$python" -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOME=$scratch/ros_home ROS_LOG_DIR=$scratch/log
+unset ROS_HOSTNAME ROS_NAMESPACE
+start "$scratch/roscore.log" roscore -p "$port"
+for _ in $(seq 200); do
+  if "$python" -c 'import rosgraph, sys; sys.exit(0 if rosgraph.is_master_online() else 1)' 2>/dev/null; then break; fi
+  sleep 0.1
+done
+if ! "$python" -c 'import rosgraph, sys; sys.exit(0 if rosgraph.is_master_online() else 1)'; then
+  echo "roscore_test: FAIL: roscore did not come up on port $port"; cat "$scratch/roscore.log"; exit 1
+fi
+echo "roscore_test: master at $ROS_MASTER_URI"
+
+# A parameter error stops the node at start-up with exit status 2 and a
+# message that names the parameter.
+status=0
+timeout 30 "$node_dir/pff_cloud_to_scan" __name:=bad_params _angle_increment:=-0.1 >"$scratch/bad.log" 2>&1 || status=$?
+if [ "$status" -ne 2 ] || ! grep -q "angle_increment" "$scratch/bad.log"; then
+  echo "roscore_test: FAIL: a negative ~angle_increment gave exit status $status:"; cat "$scratch/bad.log"; exit 1
+fi
+echo "roscore_test: a bad parameter is reported at start-up: $(grep -m1 angle_increment "$scratch/bad.log")"
+
+start "$scratch/cloud_node.log" "$node_dir/pff_cloud_to_scan" cloud_in:=/points scan:=/scan \
+  _angle_min:=-3.141592653589793 _angle_max:=3.141592653589793 _angle_increment:=0.006981317007977318 \
+  _min_height:=0.05 _max_height:=0.40 _range_min:=0.05 _range_max:=30.0 _sensor_height:=0.40 \
+  _output_frame_id:=base_scan
+cloud_node=$started
+start "$scratch/depth_node.log" "$node_dir/pff_depth_to_scan" image:=/camera/depth/image_raw scan:=/depth_scan \
+  _sensor_height:=0.6 _range_min:=0.45 _range_max:=10.0
+depth_node=$started
+
+status=0
+timeout 100 "$python" "$here/publish_and_compare.py" --reference "$reference" --data "$data_dir" || status=$?
+
+for node in "$cloud_node" "$depth_node"; do
+  if ! kill -0 "$node" 2>/dev/null; then
+    echo "roscore_test: FAIL: a node exited early"; status=1
+  fi
+  kill -INT -- "-$node" 2>/dev/null || true
+done
+wait "$cloud_node" "$depth_node" 2>/dev/null || true
+grep -h "processing\|dropped a cloud" "$scratch/cloud_node.log" "$scratch/depth_node.log" || true
+if ! grep -q "dropped a cloud" "$scratch/cloud_node.log"; then
+  echo "roscore_test: FAIL: the malformed cloud was not reported"; status=1
+fi
+if [ "$status" -ne 0 ]; then
+  echo "--- cloud node"; cat "$scratch/cloud_node.log"; echo "--- depth node"; cat "$scratch/depth_node.log"
+  echo "roscore_test: FAILED"
+  exit 1
+fi
+echo "roscore_test: passed"

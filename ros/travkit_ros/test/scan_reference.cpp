@@ -1,0 +1,96 @@
+// The library's own scans of the bundled frames, for the roscore test to
+// compare the nodes' output with: no ROS, no messages, the files read with
+// travkit's readers and filtered directly.
+//
+//   travkit_ros_scan_reference cloud FILE.pcd SENSOR_HEIGHT MIN_HEIGHT MAX_HEIGHT HALF_FOV_RAD INCREMENT_RAD RANGE_MIN RANGE_MAX
+//   travkit_ros_scan_reference depth FILE.pgm FX FY CX CY SENSOR_HEIGHT RANGE_MIN RANGE_MAX
+//
+// prints one range per line (%.9g, so float32 values survive the text
+// exactly; inf and nan spelled out). The cloud case builds pff::PffParams
+// by hand (field of view 2 * HALF_FOV_RAD centred on +x), not through
+// travkit::ros::CloudToScan, so the node's parameter mapping is checked too.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "travkit/core/angles.hpp"
+#include "travkit/io/pcd.hpp"
+#include "travkit/io/pnm.hpp"
+#include "travkit/pff/filter.hpp"
+#include "travkit/ros/depth_to_scan.hpp"
+
+namespace {
+
+void print(const std::vector<float>& ranges) {
+  for (float r : ranges) {
+    if (std::isnan(r)) {
+      std::printf("nan\n");
+    } else if (std::isinf(r)) {
+      std::printf("inf\n");
+    } else {
+      std::printf("%.9g\n", double(r));
+    }
+  }
+}
+
+double number(const char* text) {
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0') throw std::runtime_error(std::string("not a number: '") + text + "'");
+  return value;
+}
+
+int cloud(char** a) {
+  const travkit::io::PcdCloud pcd = travkit::io::read_pcd_file(a[0]);
+  travkit::pff::PffParams p;
+  p.T_base_sensor = travkit::make_pose(0.0, 0.0, number(a[1]));
+  p.min_obstacle_height_m = float(number(a[2]));
+  p.robot_height_m = float(number(a[3]));
+  p.fov_deg = std::min(360.0f, float(travkit::rad_to_deg(2.0 * number(a[4]))));
+  p.resolution_deg = float(travkit::rad_to_deg(number(a[5])));
+  p.range_min_m = float(number(a[6]));
+  p.range_max_m = float(number(a[7]));
+  travkit::pff::Filter filter(p);
+  print(filter.process(pcd.view(), 0.0).ranges);
+  return 0;
+}
+
+int depth(char** a) {
+  const travkit::io::GrayImage image = travkit::io::read_pnm_file(a[0], travkit::io::ByteOrder::kBigEndian);
+  travkit::sensors::PinholeIntrinsics k;
+  k.fx = float(number(a[1]));
+  k.fy = float(number(a[2]));
+  k.cx = float(number(a[3]));
+  k.cy = float(number(a[4]));
+  k.width = image.width;
+  k.height = image.height;
+  travkit::ros::DepthToScanParams params;
+  params.pff.T_base_sensor = travkit::make_pose(0.0, 0.0, number(a[5]));
+  params.range_min = number(a[6]);
+  params.range_max = number(a[7]);
+  k.range_min_m = float(params.depth_min);
+  k.range_max_m = float(params.depth_max);
+  travkit::pff::DepthImageFilter filter(params.filter_params(k), k);
+  print(filter.process(image.pixels.data(), image.width, image.height, 0.0).ranges);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const std::string mode = argc > 1 ? argv[1] : "";
+    if (mode == "cloud" && argc == 10) return cloud(argv + 2);
+    if (mode == "depth" && argc == 10) return depth(argv + 2);
+    std::fprintf(stderr, "usage: see the comment at the top of scan_reference.cpp\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scan_reference: %s\n", e.what());
+    return 2;
+  }
+}
