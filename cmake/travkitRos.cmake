@@ -6,9 +6,11 @@
 #   TRAVKIT_BUILD_ROS             build the nodes (ros/travkit_ros) and their roscore test;
 #                                 default ON when roscpp and sensor_msgs are found and
 #                                 travkit is the top-level project
+# Not when cross-compiling: pkg-config would hand the host's x86 libraries
+# to the target's linker.
 find_package(PkgConfig QUIET)
 set(_travkit_ros_default OFF)
-if(PkgConfig_FOUND)
+if(PkgConfig_FOUND AND NOT CMAKE_CROSSCOMPILING)
   pkg_check_modules(TRAVKIT_ROS1_MSGS QUIET IMPORTED_TARGET roscpp sensor_msgs nav_msgs)
   pkg_check_modules(TRAVKIT_ROS1_NODE QUIET roscpp sensor_msgs)
   if(TRAVKIT_ROS1_NODE_FOUND AND TRAVKIT_IS_TOP_LEVEL)

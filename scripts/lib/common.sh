@@ -16,9 +16,18 @@ TRAVKIT_DEBIAN_PACKAGES=(
   python3-numpy python3-pytest python3-venv  # its arrays, its tests, the install check's clean prefix
 )
 
+# ROS 1 as Debian 12 ships it (about 75 packages, 70 s): the ROS 1 message
+# tests, the nodes of ros/travkit_ros and their test against a real roscore
+# (docs/ros.md). Installed apart from the list above, so a system without
+# them (another Debian release) still runs everything else.
+TRAVKIT_ROS_DEBIAN_PACKAGES=(
+  libroscpp-dev libsensor-msgs-dev libnav-msgs-dev catkin   # the nodes, the message tests
+  python3-rospy python3-roslaunch python3-rostopic python3-rosbag python3-sensor-msgs  # roscore and the test's publisher
+)
+
 travkit_missing_packages() {
   local package
-  for package in "${TRAVKIT_DEBIAN_PACKAGES[@]}"; do
+  for package in "$@"; do
     if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
       printf '%s\n' "$package"
     fi
@@ -28,7 +37,7 @@ travkit_missing_packages() {
 # Installs what is missing when run as root; otherwise names it and fails.
 travkit_install_packages() {
   local missing
-  mapfile -t missing < <(travkit_missing_packages)
+  mapfile -t missing < <(travkit_missing_packages "${TRAVKIT_DEBIAN_PACKAGES[@]}")
   if [ "${#missing[@]}" -eq 0 ]; then
     return 0
   fi
@@ -41,6 +50,27 @@ travkit_install_packages() {
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# The ROS packages, when they can be had; otherwise says why the ROS tests
+# will be skipped and carries on (returns 0 either way).
+travkit_install_ros_packages() {
+  local missing
+  mapfile -t missing < <(travkit_missing_packages "${TRAVKIT_ROS_DEBIAN_PACKAGES[@]}")
+  if [ "${#missing[@]}" -eq 0 ]; then
+    return 0
+  fi
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "travkit: ROS 1 packages missing (${missing[*]}): the ROS tests will be skipped" >&2
+    return 0
+  fi
+  echo "travkit: installing ROS 1: ${missing[*]} (about 70 s)"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  if ! apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null; then
+    echo "travkit: cannot install the ROS 1 packages: the ROS tests will be skipped" >&2
+  fi
+  return 0
 }
 
 travkit_jobs() {

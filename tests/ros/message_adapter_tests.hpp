@@ -73,7 +73,7 @@ typename Family::PointCloud2 make_cloud(const std::vector<Eigen::Vector3f>& poin
   msg.data.assign(std::size_t(msg.row_step) * msg.height, 0xEE);
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::uint8_t* p = msg.data.data() + (i / width) * msg.row_step + (i % width) * msg.point_step;
-    for (int a = 0; a < 3; ++a) put<Scalar>(p + a * s, static_cast<Scalar>(points[i][a]), big_endian);
+    for (std::uint32_t a = 0; a < 3; ++a) put<Scalar>(p + a * s, static_cast<Scalar>(points[i][int(a)]), big_endian);
     put<std::uint16_t>(p + 3 * s, static_cast<std::uint16_t>(i % 16), big_endian);
   }
   travkit::ros::seconds_to_stamp(12.5, msg.header.stamp);

@@ -33,7 +33,10 @@ std::string data_path(const char* name) { return std::string(TRAVKIT_TEST_DATA_D
 }  // namespace
 
 TEST_CASE("CloudToScan with symmetric angles is pff::Filter with fov = angle_max - angle_min", "[ros]") {
-  travkit::ros::CloudToScanParams p;  // pointcloud_to_laserscan's -pi/2..pi/2, pi/360
+  travkit::ros::CloudToScanParams p;
+  p.angle_min = -travkit::kPi<double> / 2;
+  p.angle_max = travkit::kPi<double> / 2;
+  p.angle_increment = travkit::kPi<double> / 360;
   p.pff.T_base_sensor = travkit::make_pose(0.0, 0.0, 0.4);
   travkit::ros::CloudToScan converter(p);
   const std::vector<Eigen::Vector3f> points = walls();
@@ -77,6 +80,16 @@ TEST_CASE("CloudToScan with asymmetric angles reads the same ranges as a full ci
     REQUIRE(k);
     CHECK(scan.ranges[i] == Approx(circle.ranges[*k]).epsilon(1e-6));
   }
+}
+
+TEST_CASE("CloudToScanParams' defaults are pointcloud_to_laserscan's full circle of 1 deg beams", "[ros]") {
+  travkit::ros::CloudToScan converter(travkit::ros::CloudToScanParams{});
+  const std::vector<Eigen::Vector3f> points = walls();
+  const travkit::LaserScan& scan = converter.process(points, 0.0);
+  CHECK(scan.ranges.size() == 360);
+  CHECK(scan.angle_min == Approx(-travkit::kPi<double>).margin(1e-6));
+  CHECK(scan.angle_increment == Approx(travkit::deg_to_rad(1.0)).margin(1e-7));
+  CHECK(converter.stats().filled_bins == 360);
 }
 
 TEST_CASE("CloudToScan: use_inf false writes range_max + inf_epsilon for empty beams", "[ros]") {
@@ -180,7 +193,7 @@ TEST_CASE("DepthToScan gives DepthImageFilter's scan and follows a new CameraInf
     const travkit::LaserScan& expected = filter.process(mm.data(), width, image.height, 2.0);
     CHECK(scan.ranges == expected.ranges);
     CHECK(converter.stats().filled_bins > width / 2);
-    CHECK(scan.scan_time == Approx(1.0 / 30.0));
+    CHECK(scan.scan_time == Approx(0.033));
   }
   info.k[0] = 0.0;
   CHECK_THROWS_WITH(converter.process(image, info, 2.0), Catch::Contains("fx"));

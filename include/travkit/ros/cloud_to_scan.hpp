@@ -24,9 +24,9 @@ namespace travkit::ros {
 struct CloudToScanParams {
   double min_height = 0.05;        ///< [m] above the floor: lower points are no obstacle (PFF's ground clearance)
   double max_height = 0.40;        ///< [m] above the floor: higher points cannot touch the robot (PFF's h_r)
-  double angle_min = -kPi<double> / 2;  ///< [rad] first beam, counter-clockwise from the base's +x
-  double angle_max = kPi<double> / 2;   ///< [rad] last beam at most here; angle_max - angle_min <= 2 pi
-  double angle_increment = kPi<double> / 360;  ///< [rad] between beams (PFF's bin width R)
+  double angle_min = -kPi<double>;  ///< [rad] first beam, counter-clockwise from the base's +x
+  double angle_max = kPi<double>;   ///< [rad] last beam at most here; angle_max - angle_min <= 2 pi
+  double angle_increment = kPi<double> / 180;  ///< [rad] between beams (PFF's bin width R)
   double scan_time = 1.0 / 30.0;   ///< [s] written into the scan, as pointcloud_to_laserscan does
   double range_min = 0.05;         ///< [m] horizontal distance, >= 1e-4 (pointcloud_to_laserscan allows 0)
   double range_max = 30.0;         ///< [m] horizontal distance, finite (pointcloud_to_laserscan: unbounded)

@@ -22,7 +22,7 @@ namespace travkit::ros {
 struct DepthToScanParams {
   double range_min = 0.45;      ///< [m] horizontal distance (depthimage_to_laserscan's default)
   double range_max = 10.0;      ///< [m] horizontal distance, finite
-  double scan_time = 1.0 / 30.0;  ///< [s] written into the scan
+  double scan_time = 0.033;     ///< [s] written into the scan (depthimage_to_laserscan's default)
   double min_height = 0.05;     ///< [m] above the floor: lower points are no obstacle
   double max_height = 0.40;     ///< [m] above the floor: higher points cannot touch the robot
   /// [rad] beam spacing; 0 = the image's mean column spacing
@@ -49,6 +49,10 @@ struct DepthToScanParams {
     if (!(depth_min >= 0.0 && depth_min < depth_max && std::isfinite(depth_max)))
       throw_error("depth_min = ", depth_min, " and depth_max = ", depth_max, " m must satisfy 0 <= min < max < inf");
     if (!(std::isfinite(scan_time) && scan_time >= 0.0)) throw_error("scan_time = ", scan_time, " s must be finite and >= 0");
+    // The rest (heights against the floor band, the stair rule) does not
+    // depend on the camera: checked now with nominal intrinsics, so a bad
+    // value is reported at start-up rather than at the first image.
+    filter_params(sensors::PinholeIntrinsics{}).validate();
   }
 
   /// The filter's parameters for a camera of intrinsics `k`: the field of
