@@ -11,8 +11,15 @@ if(NOT TARGET travkit::travkit)
   find_package(travkit QUIET)
   if(NOT travkit_FOUND)
     # This repository's own headers; travkit is not the top level here, so
-    # its tests, examples and ROS nodes stay off.
-    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. ${CMAKE_CURRENT_BINARY_DIR}/travkit EXCLUDE_FROM_ALL)
+    # its tests, examples and ROS nodes stay off. The real path, since a
+    # catkin workspace usually links the package into its src/.
+    get_filename_component(_travkit_ros_dir "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+    get_filename_component(_travkit_root "${_travkit_ros_dir}/../.." ABSOLUTE)
+    if(NOT EXISTS "${_travkit_root}/include/travkit/version.hpp")
+      message(FATAL_ERROR "travkit_ros: travkit not found: install it (cmake --install) and set "
+                          "CMAKE_PREFIX_PATH, or build from inside travkit's repository")
+    endif()
+    add_subdirectory(${_travkit_root} ${CMAKE_CURRENT_BINARY_DIR}/travkit EXCLUDE_FROM_ALL)
   endif()
 endif()
 
