@@ -128,11 +128,38 @@ def wait_connected(publisher, collector, timeout_s=20.0):
     return False
 
 
+def sweep(name, publisher, message, collector, epoch, seconds=2.0):
+    """Publishes `message` for `seconds` at each rate and prints the scans
+    received / sent and their latency. The node keeps the CameraInfo it has,
+    so a depth image needs no new one. The publisher is rospy: at high rates
+    it, not the node, may be the limit (the achieved rate is printed)."""
+    for rate in (10, 30, 60, 120, 240, 500, 1000):
+        sent = {}
+        count = int(rate * seconds)
+        start = time.monotonic()
+        for i in range(count):
+            message.header.stamp = rospy.Time(epoch + rate, i * 1000)
+            sent[message.header.stamp.to_nsec()] = time.monotonic()
+            publisher.publish(message)
+            delay = start + (i + 1) / rate - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+        achieved = count / (time.monotonic() - start)
+        time.sleep(0.5)
+        with collector.lock:
+            latencies = sorted(1000.0 * (collector.scans[k][0] - t) for k, t in sent.items() if k in collector.scans)
+        median = latencies[len(latencies) // 2] if latencies else float("nan")
+        print("sweep %s: asked %d Hz, published %.0f Hz, %d of %d scans received (%.0f%%), latency median %.2f ms"
+              % (name, rate, achieved, len(latencies), count, 100.0 * len(latencies) / count, median))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--reference", required=True)
     parser.add_argument("--data", required=True)
     parser.add_argument("--frames", type=int, default=20)
+    parser.add_argument("--sweep", action="store_true",
+                        help="afterwards, publish each frame at increasing rates and report the share of scans received")
     args = parser.parse_args()
     failures = []
     rospy.init_node("travkit_roscore_test", anonymous=True, disable_signals=True)
@@ -246,6 +273,10 @@ def main():
         print("depth: %d scans identical to the library's (%d beams, %d hits); latency publish -> scan received: "
               "median %.2f ms, max %.2f ms" % (len(depth_latencies), len(expected_depth), depth_hits,
                                               depth_latencies[len(depth_latencies) // 2], depth_latencies[-1]))
+
+    if args.sweep:
+        sweep("cloud", cloud_pub, cloud, scans, 4000)
+        sweep("depth", image_pub, image, depth_scans, 5000)
 
     for failure in failures:
         print("FAIL: " + failure)

@@ -38,12 +38,12 @@ cleanup() {
 }
 trap cleanup EXIT
 
-# Starts "$@" in a new process group under a 120 s limit; its pid (= the
+# Starts "$@" in a new process group under a 240 s limit; its pid (= the
 # group's id) is appended to pids and left in $started.
 start() {
   local log=$1
   shift
-  setsid timeout 120 "$@" >"$log" 2>&1 &
+  setsid timeout 240 "$@" >"$log" 2>&1 &
   started=$!
   pids+=("$started")
 }
@@ -80,7 +80,8 @@ start "$scratch/depth_node.log" "$node_dir/pff_depth_to_scan" image:=/camera/dep
 depth_node=$started
 
 status=0
-timeout 100 "$python" "$here/publish_and_compare.py" --reference "$reference" --data "$data_dir" || status=$?
+timeout 200 "$python" "$here/publish_and_compare.py" --reference "$reference" --data "$data_dir" \
+  ${TRAVKIT_ROS_SWEEP:+--sweep} || status=$?
 
 for node in "$cloud_node" "$depth_node"; do
   if ! kill -0 "$node" 2>/dev/null; then
