@@ -73,7 +73,7 @@ echo "roscore_test: a bad parameter is reported at start-up: $(grep -m1 angle_in
 start "$scratch/cloud_node.log" "$node_dir/pff_cloud_to_scan" cloud_in:=/points scan:=/scan \
   _angle_min:=-3.141592653589793 _angle_max:=3.141592653589793 _angle_increment:=0.006981317007977318 \
   _min_height:=0.05 _max_height:=0.40 _range_min:=0.05 _range_max:=30.0 _sensor_height:=0.40 \
-  _output_frame_id:=base_scan
+  _output_frame_id:=base_scan _min_heigth:=0.5
 cloud_node=$started
 start "$scratch/depth_node.log" "$node_dir/pff_depth_to_scan" image:=/camera/depth/image_raw scan:=/depth_scan \
   _sensor_height:=0.6 _range_min:=0.45 _range_max:=10.0
@@ -91,6 +91,10 @@ for node in "$cloud_node" "$depth_node"; do
 done
 wait "$cloud_node" "$depth_node" 2>/dev/null || true
 grep -h "processing\|dropped a cloud" "$scratch/cloud_node.log" "$scratch/depth_node.log" || true
+# The misspelt ~min_heigth is named at start-up (and changes nothing).
+if ! grep -q "min_heigth is not one of this node's" "$scratch/cloud_node.log"; then
+  echo "roscore_test: FAIL: the unknown parameter ~min_heigth was not reported"; status=1
+fi
 if ! grep -q "dropped a cloud" "$scratch/cloud_node.log"; then
   echo "roscore_test: FAIL: the malformed cloud was not reported"; status=1
 fi
