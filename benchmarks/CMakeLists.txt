@@ -23,3 +23,6 @@ if(TARGET travkit::octomap)
   travkit_add_benchmark(bench_octomap bench_octomap.cpp)
   target_link_libraries(bench_octomap PRIVATE travkit::octomap)
 endif()
+# Instruction counts per point under callgrind (benchmarks/count_instructions.sh).
+add_executable(pff_instructions pff_instructions.cpp)
+target_link_libraries(pff_instructions PRIVATE travkit::travkit travkit::sim travkit_warnings)

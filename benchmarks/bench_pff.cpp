@@ -10,6 +10,7 @@
 #include <map>
 #include <vector>
 
+#include "pff_baselines.hpp"
 #include "pff_frames.hpp"
 #include "travkit/pff/pff.hpp"
 
@@ -45,54 +46,16 @@ void run_pff(benchmark::State& state, const Row& row, const Cloud& cloud) {
   report(state, cloud);
 }
 
-// Touches every coordinate once with independent accumulators: no filter
-// over the same cloud can be faster than this.
 template <class Cloud>
 void run_stream(benchmark::State& state, const Cloud& cloud) {
-  for (auto _ : state) {
-    float sx = 0, sy = 0, sz = 0, tx = 0, ty = 0, tz = 0;
-    std::size_t i = 0;
-    for (; i + 1 < cloud.size(); i += 2) {
-      sx += travkit::point_x(cloud[i]);
-      sy += travkit::point_y(cloud[i]);
-      sz += travkit::point_z(cloud[i]);
-      tx += travkit::point_x(cloud[i + 1]);
-      ty += travkit::point_y(cloud[i + 1]);
-      tz += travkit::point_z(cloud[i + 1]);
-    }
-    if (i < cloud.size()) sx += travkit::point_x(cloud[i]);
-    benchmark::DoNotOptimize(sx + sy + sz + tx + ty + tz);
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(bench::stream_read(cloud));
   report(state, cloud);
 }
 
-// pointcloud_to_laserscan's loop, with the transform into the base frame
-// it gets from tf2: per point a NaN test, the height test, hypot and atan2
-// in double, and the minimum per bin.
 template <class Cloud>
 void run_naive(benchmark::State& state, const Row& row, const Cloud& cloud) {
-  const travkit::pff::PffParams& p = frame(row).params;
-  const Eigen::Matrix3d R = p.T_base_sensor.linear();
-  const double h = p.T_base_sensor.translation().z();
-  const double angle_min = -travkit::deg_to_rad(double(p.fov_deg)) / 2, increment = travkit::deg_to_rad(double(p.resolution_deg));
-  const auto beams = static_cast<std::size_t>(double(p.fov_deg) / double(p.resolution_deg)) + 1;
-  std::vector<double> ranges(beams);
-  for (auto _ : state) {
-    std::fill(ranges.begin(), ranges.end(), std::numeric_limits<double>::infinity());
-    for (const auto& q : cloud) {
-      const Eigen::Vector3d s(double(travkit::point_x(q)), double(travkit::point_y(q)), double(travkit::point_z(q)));
-      if (std::isnan(s.x()) || std::isnan(s.y()) || std::isnan(s.z())) continue;
-      const Eigen::Vector3d b = R * s + Eigen::Vector3d(0, 0, h);
-      if (b.z() > double(p.robot_height_m) || b.z() < double(p.min_obstacle_height_m)) continue;
-      const double range = std::hypot(b.x(), b.y());
-      if (range < double(p.range_min_m) || range > double(p.range_max_m)) continue;
-      const double angle = std::atan2(b.y(), b.x());
-      if (angle < angle_min - increment / 2 || angle > -angle_min + increment / 2) continue;
-      const auto index = static_cast<std::size_t>((angle - angle_min) / increment + 0.5);
-      if (index < beams && range < ranges[index]) ranges[index] = range;
-    }
-    benchmark::DoNotOptimize(ranges.data());
-  }
+  bench::NaiveScan naive(frame(row).params);
+  for (auto _ : state) benchmark::DoNotOptimize(naive.process(cloud).data());
   report(state, cloud);
 }
 

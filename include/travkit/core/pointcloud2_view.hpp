@@ -91,6 +91,22 @@ class FieldAccessor {
   bool swap_ = false;
 };
 
+/// FLOAT32 x, y, z at fixed offsets in records `step` bytes apart, in the
+/// host's byte order: how hot loops walk a buffer in place.
+struct StridedFloatReader {
+  const std::uint8_t* first;  ///< the first record
+  std::size_t step;           ///< bytes from one record to the next
+  std::uint32_t x_offset, y_offset, z_offset;
+  static float load(const std::uint8_t* bytes) noexcept {
+    float v;
+    std::memcpy(&v, bytes, sizeof v);  // unaligned and alias-safe; one load
+    return v;
+  }
+  float x(std::size_t i) const noexcept { return load(first + i * step + x_offset); }
+  float y(std::size_t i) const noexcept { return load(first + i * step + y_offset); }
+  float z(std::size_t i) const noexcept { return load(first + i * step + z_offset); }
+};
+
 /// A read-only view of x, y, z in a byte buffer laid out as ROS
 /// sensor_msgs/PointCloud2, with no ROS dependency. The constructor checks
 /// the whole layout against the buffer size before anything is read, so no
@@ -131,6 +147,17 @@ class PointCloud2View {
   Eigen::Vector3f at(std::size_t i) const {
     if (i >= size()) throw std::out_of_range("PointCloud2View::at: index out of range");
     return position(i);
+  }
+
+  std::uint32_t point_step() const noexcept { return point_step_; }
+  std::uint32_t row_step() const noexcept { return row_step_; }
+
+  /// x, y, z read in place: a reader of the first row, with row_step()
+  /// between rows, when they are FLOAT32 in the host's byte order; a reader
+  /// whose `first` is null otherwise (convert through for_each()).
+  StridedFloatReader float_reader() const noexcept {
+    if (xyz_is_double_ || swap_ || empty()) return {nullptr, point_step_, x_off_, y_off_, z_off_};
+    return {data_, point_step_, x_off_, y_off_, z_off_};
   }
 
   /// First byte of the point at (row, col). Precondition: inside the cloud.

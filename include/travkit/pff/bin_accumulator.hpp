@@ -50,10 +50,24 @@ class BinAccumulator {
     hole_crossing_d2_.assign(bins, kInf);
     border_d2_.assign(bins, -1.0f);
     floor_count_ = 0;
+    nearest_floor_d2_ = kInf;
     hole_count_ = 0;
     hole_limit_ = floor_capacity;
     if (floor_.size() < floor_capacity) floor_.resize(floor_capacity);
     if (hole_.size() < floor_capacity) hole_.resize(floor_capacity);
+  }
+
+  /// One kept point of stage 1 in its bin: `code` is kObstacle, kFloor or
+  /// kHole, `z` its height [m], `index` its place in the input and
+  /// `sensor_z` the sensor's height over the scan origin [m].
+  void add(PointCode code, std::uint32_t bin, float d2, float z, std::uint32_t index, float sensor_z) noexcept {
+    if (code == PointCode::kObstacle) {
+      add_obstacle(bin, d2, index);
+    } else if (code == PointCode::kFloor) {
+      add_floor(bin, d2);
+    } else {
+      add_hole(bin, d2, z, floor_crossing_d2(sensor_z, z, d2));
+    }
   }
 
   void add_obstacle(std::uint32_t bin, float d2, std::uint32_t index) noexcept {
@@ -92,6 +106,7 @@ class BinAccumulator {
     FloorPoint& f = floor_[floor_count_++];
     f.bin = bin;
     f.d2 = d2;
+    nearest_floor_d2_ = std::min(nearest_floor_d2_, d2);
   }
 
   /// What place_walls() did.
@@ -133,10 +148,8 @@ class BinAccumulator {
     //    evidence, and what it returned can be a reflection in a polished
     //    floor (a mirror keeps the horizontal distance and flips the
     //    height). Such points do not vote.
-    float nearest_floor_d2 = std::numeric_limits<float>::infinity();
-    for (std::size_t k = 0; k < floor_count_; ++k) nearest_floor_d2 = std::min(nearest_floor_d2, floor_[k].d2);
     // No floor seen anywhere: nothing to judge by.
-    if (floor_count_ == 0 || !skip_blind_zone_) nearest_floor_d2 = 0.0f;
+    const float nearest_floor_d2 = floor_count_ == 0 || !skip_blind_zone_ ? 0.0f : nearest_floor_d2_;
     std::fill(hole_crossing_d2_.begin(), hole_crossing_d2_.end(), std::numeric_limits<float>::infinity());
     for (std::size_t k = 0; k < hole_count_; ++k) {
       const HolePoint& h = hole_[k];
@@ -245,8 +258,9 @@ class BinAccumulator {
   std::vector<FloorPoint> floor_;
   std::vector<HolePoint> hole_;  ///< like floor_: the first hole_count_ are this frame's
   std::size_t hole_count_ = 0;
-  std::size_t hole_limit_ = 0;  ///< this frame's room: 0 with holes off  ///< sized to the largest frame seen; the first floor_count_ are this frame's
+  std::size_t hole_limit_ = 0;  ///< this frame's room: 0 with holes off
   std::size_t floor_count_ = 0;
+  float nearest_floor_d2_ = std::numeric_limits<float>::infinity();  ///< of this frame's floor points
 };
 
 }  // namespace travkit::pff

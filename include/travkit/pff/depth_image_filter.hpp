@@ -10,10 +10,9 @@
 
 #include "travkit/core/error.hpp"
 #include "travkit/core/laser_scan.hpp"
-#include "travkit/core/multiversion.hpp"
 #include "travkit/pff/angle_bins.hpp"
 #include "travkit/pff/bin_accumulator.hpp"
-#include "travkit/pff/chunk_kernel.hpp"
+#include "travkit/pff/block_kernel.hpp"
 #include "travkit/pff/fast_atan2.hpp"
 #include "travkit/pff/frame_stats.hpp"
 #include "travkit/pff/params.hpp"
@@ -79,7 +78,7 @@ class DepthImageFilter {
   [[nodiscard]] const PffParams& params() const noexcept { return params_; }
 
  private:
-  static constexpr std::size_t kBlock = ChunkKernel::kSize;
+  static constexpr std::size_t kBlock = BlockKernel::kSize;
 
   void use_transform(const PointTransform& t) {
     if (t.rotation() != transform_.rotation() || t.translation() != transform_.translation()) build_tables(t);
@@ -97,12 +96,12 @@ class DepthImageFilter {
     // then the bins, where only pixels near a bin edge take the exact rule.
     // Every bin is the one exact_bin_of would give.
     const AngleBins::FastPath fast = bins_.fast_path();
-    Block& b = *block_;
+    float* position = kernel_->kept_u;
     for (std::size_t first = 0; first < n; first += kBlock) {
       const std::size_t count = std::min(kBlock, n - first);
-      table_block(t.rotation(), first, count, b.z);
+      table_block(t.rotation(), first, count, position);
       for (std::size_t i = 0; i < count; ++i) {
-        const float u = b.z[i];
+        const float u = position[i];
         std::uint32_t bin = fast.bin(u);
         if (bin == AngleBins::kOutside) {
           const Eigen::Vector3f v = ray_in_scan(t.rotation(), first + i);
@@ -121,8 +120,11 @@ class DepthImageFilter {
   /// Pixels [first, first + count): the rotated ray's vertical component
   /// and squared horizontal length into the tables, its angle position into
   /// `position`.
-  TRAVKIT_MULTIVERSION void table_block(const Eigen::Matrix3f& r, std::size_t first, std::size_t count,
-                                        float* __restrict position) noexcept {
+  TRAVKIT_PFF_VECTOR_KERNEL(table_block,
+                            (const Eigen::Matrix3f& r, std::size_t first, std::size_t count, float* __restrict position),
+                            (r, first, count, position))
+  TRAVKIT_PFF_ALWAYS_INLINE void table_block_loop(const Eigen::Matrix3f& r, std::size_t first, std::size_t count,
+                                                  float* __restrict position) noexcept {
     const float r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2), r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
     const float r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
     const float angle_min = bins_.angle_min_f(), inv_increment = bins_.inv_increment_f();
@@ -135,7 +137,7 @@ class DepthImageFilter {
       const float y = r10 * ray_x[i] + r11 * ray_y[i] + r12;
       vertical[i] = r20 * ray_x[i] + r21 * ray_y[i] + r22;
       horizontal_squared[i] = x * x + y * y;
-      position[i] = (fast_atan2_lanes(y, x) - angle_min) * inv_increment + 0.5f;
+      position[i] = (fast_atan2(y, x) - angle_min) * inv_increment + 0.5f;
     }
   }
 
@@ -158,99 +160,95 @@ class DepthImageFilter {
     return scan_;
   }
 
-  /// Stage 1 over one block of pixels (depths already in metres). Written
-  /// like ChunkKernel: a constant trip count, restrict-qualified inputs and
-  /// no branches, so the loop vectorises.
-  struct Block {
+  /// Stage 1 over one block of pixels (depths already in metres in
+  /// `pixels.depth`): like BlockKernel::classify, branch-free with a
+  /// constant trip count, into the kernel's kind, d2 and z. The field of
+  /// view is already in the bin table.
+  struct Pixels {
     alignas(64) float depth[kBlock];
-    alignas(64) float vertical[kBlock];    ///< padding for a last, partial block
+    // Padded copies of the tables for a last, partial block.
+    alignas(64) float vertical[kBlock];
     alignas(64) float horizontal_squared[kBlock];
-    alignas(64) std::int32_t code[kBlock];
-    alignas(64) float d2[kBlock];
-    alignas(64) float z[kBlock];
-
-    struct Setup {
-      float tz, depth_min, depth_max, range_min2, range_max2, min_obstacle, robot_height, floor_low, floor_high;
-      std::int32_t floor_code;
-    };
-
-    TRAVKIT_MULTIVERSION void run(const Setup& s, const float* __restrict vertical_in,
-                                  const float* __restrict horizontal_squared_in) noexcept {
-      const float tz = s.tz, depth_min = s.depth_min, depth_max = s.depth_max;
-      const float range_min2 = s.range_min2, range_max2 = s.range_max2;
-      const float min_obstacle = s.min_obstacle, robot_height = s.robot_height;
-      const float floor_low = s.floor_low, floor_high = s.floor_high;
-      const std::int32_t floor_code = s.floor_code;
-      const auto mask = [](bool v) { return -static_cast<std::int32_t>(v); };
-      const auto choose = [](std::int32_t m, std::int32_t a, std::int32_t b) { return (m & a) | (~m & b); };
-      for (std::size_t i = 0; i < kBlock; ++i) {
-        const float d = depth[i];
-        const float dist2 = d * d * horizontal_squared_in[i];
-        const float height = d * vertical_in[i] + tz;
-        // Zero is "no return" whatever the minimum depth (0 is allowed there).
-        const std::int32_t valid =
-            mask(std::isgreater(d, 0.0f)) & mask(std::isgreaterequal(d, depth_min)) & mask(std::islessequal(d, depth_max));
-        const std::int32_t in_range =
-            mask(std::isgreaterequal(dist2, range_min2)) & mask(std::isless(dist2, range_max2));
-        const std::int32_t obstacle =
-            mask(std::isgreaterequal(height, min_obstacle)) & mask(std::islessequal(height, robot_height));
-        const std::int32_t floor = mask(std::isgreaterequal(height, floor_low)) & mask(std::islessequal(height, floor_high));
-        const std::int32_t hole = mask(std::isless(height, floor_low));
-        std::int32_t c = choose(floor, floor_code, 2);
-        c = choose(hole, 7, c);
-        c = choose(obstacle, 5, c);
-        c = choose(in_range, c, 1);
-        code[i] = choose(valid, c, 0);
-        d2[i] = dist2;
-        z[i] = height;
-      }
-    }
+    alignas(64) std::uint32_t bin[kBlock];
   };
+
+  TRAVKIT_PFF_VECTOR_KERNEL(classify,
+                            (const float* __restrict vertical_in, const float* __restrict horizontal_squared_in,
+                             const std::uint32_t* __restrict bin_in, BlockKernel& k),
+                            (vertical_in, horizontal_squared_in, bin_in, k))
+  TRAVKIT_PFF_ALWAYS_INLINE void classify_loop(const float* __restrict vertical_in,
+                                               const float* __restrict horizontal_squared_in,
+                                               const std::uint32_t* __restrict bin_in, BlockKernel& k) noexcept {
+    const float tz = transform_.translation().z();
+    const float depth_min = rays_.intrinsics().range_min_m, depth_max = rays_.intrinsics().range_max_m;
+    const float range_min2 = params_.range_min_m * params_.range_min_m;
+    const float range_max2 = params_.range_max_m * params_.range_max_m;
+    const float min_obstacle = params_.min_obstacle_height_m, robot_height = params_.robot_height_m;
+    const float floor_low = -params_.hole_depth_m, floor_high = params_.floor_tolerance_m;
+    const std::int32_t floor_kind = params_.detect_holes ? std::int32_t(PointCode::kFloor) : 0;
+    const float* __restrict depth = pixels_->depth;
+    const auto mask = [](bool v) { return -static_cast<std::int32_t>(v); };
+    std::int32_t n_invalid = 0, n_range = 0, n_fov = 0, n_obstacle = 0, n_floor = 0, n_hole = 0;
+    for (std::size_t i = 0; i < kBlock; ++i) {
+      const float d = depth[i];
+      const float dist2 = d * d * horizontal_squared_in[i];
+      const float height = d * vertical_in[i] + tz;
+      // Zero is "no return" whatever the minimum depth (0 is allowed there).
+      const std::int32_t valid =
+          mask(std::isgreater(d, 0.0f)) & mask(std::isgreaterequal(d, depth_min)) & mask(std::islessequal(d, depth_max));
+      const std::int32_t in_range = valid & mask(std::isgreaterequal(dist2, range_min2)) & mask(std::isless(dist2, range_max2));
+      const std::int32_t obstacle = mask(std::isgreaterequal(height, min_obstacle)) & mask(std::islessequal(height, robot_height));
+      const std::int32_t floor = ~obstacle & mask(std::isgreaterequal(height, floor_low)) & mask(std::islessequal(height, floor_high));
+      const std::int32_t hole = mask(std::isless(height, floor_low));
+      // A floor point with holes off is counted as floor before the field of view is asked.
+      const std::int32_t counted_floor = in_range & floor & (mask(floor_kind == 0) | mask(bin_in[i] != AngleBins::kOutside));
+      const std::int32_t kept = in_range & mask(bin_in[i] != AngleBins::kOutside);
+      n_invalid -= ~valid;
+      n_range -= valid & ~in_range;
+      n_fov -= in_range & (obstacle | hole | (floor & mask(floor_kind != 0))) & ~kept;
+      n_obstacle -= kept & obstacle;
+      n_floor -= counted_floor;
+      n_hole -= kept & hole;
+      k.kind[i] = kept & ((obstacle & std::int32_t(PointCode::kObstacle)) | (floor & floor_kind) |
+                          (hole & std::int32_t(PointCode::kHole)));
+      k.d2[i] = dist2;
+      k.z[i] = height;
+    }
+    counts_[std::size_t(PointCode::kInvalid)] += std::uint32_t(n_invalid);
+    counts_[std::size_t(PointCode::kRange)] += std::uint32_t(n_range);
+    counts_[std::size_t(PointCode::kFov)] += std::uint32_t(n_fov);
+    counts_[std::size_t(PointCode::kObstacle)] += std::uint32_t(n_obstacle);
+    counts_[std::size_t(PointCode::kFloor)] += std::uint32_t(n_floor);
+    counts_[std::size_t(PointCode::kHole)] += std::uint32_t(n_hole);
+  }
 
   /// Stage 1 for a block of pixels, then stage 2 for the kept ones.
   template <class Depth>
   void accumulate_block(const Depth* depth, std::size_t first, std::size_t count, float scale) {
-    Block& b = *block_;
-    const Block::Setup setup{transform_.translation().z(),
-                             rays_.intrinsics().range_min_m,
-                             rays_.intrinsics().range_max_m,
-                             params_.range_min_m * params_.range_min_m,
-                             params_.range_max_m * params_.range_max_m,
-                             params_.min_obstacle_height_m,
-                             params_.robot_height_m,
-                             -params_.hole_depth_m,
-                             params_.floor_tolerance_m,
-                             params_.detect_holes ? 6 : 4};
-    for (std::size_t i = 0; i < count; ++i) b.depth[i] = static_cast<float>(depth[first + i]) * scale;
+    Pixels& p = *pixels_;
+    BlockKernel& k = *kernel_;
+    for (std::size_t i = 0; i < count; ++i) p.depth[i] = static_cast<float>(depth[first + i]) * scale;
     const float* vertical = vertical_.data() + first;
     const float* horizontal_squared = horizontal_squared_.data() + first;
+    const std::uint32_t* bin = bin_.data() + first;
     if (count < kBlock) {
-      // The last block: pad so the kernel may read a whole block.
-      std::fill(b.depth + count, b.depth + kBlock, 0.0f);
-      std::copy(vertical, vertical + count, b.vertical);
-      std::copy(horizontal_squared, horizontal_squared + count, b.horizontal_squared);
-      vertical = b.vertical;
-      horizontal_squared = b.horizontal_squared;
+      // The last block: pad so the kernel may read a whole block; depth 0 is invalid.
+      std::fill(p.depth + count, p.depth + kBlock, 0.0f);
+      std::copy(vertical, vertical + count, p.vertical);
+      std::copy(horizontal_squared, horizontal_squared + count, p.horizontal_squared);
+      std::copy(bin, bin + count, p.bin);
+      vertical = p.vertical;
+      horizontal_squared = p.horizontal_squared;
+      bin = p.bin;
     }
-    b.run(setup, vertical, horizontal_squared);
-
-    std::uint32_t histogram[4][kPointCodes] = {};
-    for (std::size_t i = 0; i < count; ++i) {
-      auto code = static_cast<PointCode>(b.code[i]);
-      const std::uint32_t bin = bin_[first + i];
-      if (code >= PointCode::kObstacle && bin == AngleBins::kOutside) code = PointCode::kFov;
-      ++histogram[i & 3][std::size_t(code)];
-      if (code < PointCode::kObstacle) continue;
-      if (code == PointCode::kObstacle) {
-        accumulator_.add_obstacle(bin, b.d2[i], static_cast<std::uint32_t>(first + i));
-      } else if (code == PointCode::kFloor) {
-        accumulator_.add_floor(bin, b.d2[i]);
-      } else {
-        accumulator_.add_hole(bin, b.d2[i], b.z[i], floor_crossing_d2(setup.tz, b.z[i], b.d2[i]));
-      }
+    classify(vertical, horizontal_squared, bin, k);
+    counts_[std::size_t(PointCode::kInvalid)] -= kBlock - count;
+    k.keep(count);
+    const float tz = transform_.translation().z();
+    for (std::size_t j = 0; j < k.kept_count; ++j) {
+      const auto i = static_cast<std::size_t>(k.slot[j]);
+      accumulator_.add(static_cast<PointCode>(k.kind[i]), bin[i], k.d2[i], k.z[i], static_cast<std::uint32_t>(first + i), tz);
     }
-    for (const auto& h : histogram)
-      for (int c = 0; c < kPointCodes; ++c) counts_[std::size_t(c)] += h[c];
   }
 
   PffParams params_;
@@ -261,7 +259,8 @@ class DepthImageFilter {
   std::vector<float> horizontal_squared_;  ///< squared horizontal length of each pixel's ray, per metre of depth
   std::vector<std::uint32_t> bin_;  ///< angle bin of each pixel, or AngleBins::kOutside
   BinAccumulator accumulator_;
-  std::unique_ptr<Block> block_ = std::make_unique<Block>();
+  std::unique_ptr<Pixels> pixels_ = std::make_unique<Pixels>();
+  std::unique_ptr<BlockKernel> kernel_ = std::make_unique<BlockKernel>();
   std::array<std::uint64_t, kPointCodes> counts_{};
   FrameStats stats_;
   LaserScan scan_;

@@ -46,35 +46,21 @@ inline constexpr float kFastAtan2MaxError = 4e-6f;
 /// kFastAtan2MaxError of std::atan2. Returns a value in [-pi, pi];
 /// atan2(+-0, +-0) is +-0 or +-pi as std::atan2 gives. NaN input gives an
 /// unspecified angle (callers drop such points by their coordinates).
+///
+/// Written for vectorised loops: min/max and selects on the floats' bits,
+/// never a branch (a float ternary stays a branch where the compiler cannot
+/// prove its operands trap-free, and a branch keeps a loop from vectorising).
 inline float fast_atan2(float y, float x) noexcept {
+  using detail::select_bits;
   const float ax = std::fabs(x), ay = std::fabs(y);
-  const bool x_dominates = ax >= ay;  // ties (diagonals, origin) need no reflection
-  const float big = x_dominates ? ax : ay;
-  const float small = x_dominates ? ay : ax;
   // big == 0 only at the origin, where small == 0 too: dividing by the
   // smallest normal float then gives 0.
   constexpr float kTiny = std::numeric_limits<float>::min();
-  float a = detail::atan_unit(small / (big > kTiny ? big : kTiny));  // in [0, pi/4]
-  if (!x_dominates) a = kPi<float> / 2 - a;  // reflect about the diagonal
-  if (std::signbit(x)) a = kPi<float> - a;   // left half-plane (and -0)
-  return std::copysign(a, y);                // lower half-plane
-}
-
-/// fast_atan2 for vectorised loops: the same polynomial and the same result,
-/// but every choice is a select on the floats' bits. A float ternary stays a
-/// branch where the compiler cannot prove its operands trap-free, and a
-/// branch keeps a loop from vectorising; in scalar code this form is slower.
-inline float fast_atan2_lanes(float y, float x) noexcept {
-  using detail::select_bits;
-  const float ax = std::fabs(x), ay = std::fabs(y);
-  const bool x_dominates = std::isgreaterequal(ax, ay);  // quiet comparisons cannot trap
-  const float big = select_bits(x_dominates, ax, ay);
-  const float small = select_bits(x_dominates, ay, ax);
-  constexpr float kTiny = std::numeric_limits<float>::min();
-  float a = detail::atan_unit(small / select_bits(std::isgreater(big, kTiny), big, kTiny));
-  a = select_bits(x_dominates, a, kPi<float> / 2 - a);
-  a = select_bits(std::signbit(x), kPi<float> - a, a);
-  return std::copysign(a, y);
+  const float big = std::max(std::max(ax, ay), kTiny), small = std::min(ax, ay);
+  float a = detail::atan_unit(small / big);                    // in [0, pi/4]
+  a = select_bits(std::isgreater(ay, ax), kPi<float> / 2 - a, a);  // reflect about the diagonal
+  a = select_bits(std::signbit(x), kPi<float> - a, a);          // left half-plane (and -0)
+  return std::copysign(a, y);                                   // lower half-plane
 }
 
 }  // namespace pff

@@ -15,7 +15,7 @@
 #include "travkit/core/pointcloud2_view.hpp"
 #include "travkit/pff/angle_bins.hpp"
 #include "travkit/pff/bin_accumulator.hpp"
-#include "travkit/pff/chunk_kernel.hpp"
+#include "travkit/pff/block_kernel.hpp"
 #include "travkit/pff/frame_stats.hpp"
 #include "travkit/pff/params.hpp"
 #include "travkit/pff/point_transform.hpp"
@@ -112,86 +112,114 @@ class Filter {
     stats_.input_points = n;
     accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0, params_);
     counts_.fill(0);
-    setup_ = ChunkKernel::Setup{transform_,
-                                range_min_d2(),
-                                range_max_d2(),
-                                params_.robot_height_m,
-                                params_.min_obstacle_height_m,
-                                params_.floor_tolerance_m,
-                                params_.hole_depth_m,
-                                params_.detect_holes};
-
-    // Points are gathered into blocks of structure-of-arrays; each full
-    // block runs through the vectorised stage 1, then its kept points are
-    // binned and accumulated.
-    std::size_t filled = 0, first = 0;
-    ChunkKernel& k = *kernel_;
-    for_each_point(cloud, [&](std::size_t, float x, float y, float z) {
-      k.x[filled] = x;
-      k.y[filled] = y;
-      k.z[filled] = z;
-      if (++filled == ChunkKernel::kSize) {
-        accumulate_block(first, filled);
-        first += filled;
-        filled = 0;
-      }
-    });
-    if (filled > 0) accumulate_block(first, filled);
-
+    setup_ = BlockSetup{transform_,           range_min_d2(),           range_max_d2(),
+                        params_.robot_height_m, params_.min_obstacle_height_m, -params_.hole_depth_m,
+                        params_.floor_tolerance_m, params_.detect_holes};
+    fast_ = bins_.fast_path();
+    for_each_block(cloud);
     finish_frame(counts_, accumulator_, bins_, params_, stamp, stats_, scan_);
     write_intensities(cloud);
     return scan_;
   }
 
-  /// Stage 2 for one block after stage 1 ran over it: the bin of each kept
-  /// point, then the nearest obstacle, hole votes and floor border.
-  void accumulate_block(std::size_t first, std::size_t count) {
-    ChunkKernel& k = *kernel_;
-    AngleKernel& a = *angles_;
-    k.run(setup_);
-    // Count every point, and gather the kept ones (obstacle, floor, hole)
-    // without a branch: each is written, and the slot advances only when
-    // it is kept. Four interleaved histograms, since consecutive points
-    // usually share a code and one counter would make every increment wait
-    // for the one before.
-    std::uint32_t histogram[4][kPointCodes] = {};
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-      const std::int32_t code = k.code[i];
-      ++histogram[i & 3][std::size_t(code)];
-      a.x[kept] = k.bx[i];
-      a.y[kept] = k.by[i];
-      a.d2[kept] = k.d2[i];
-      a.code[kept] = code;
-      a.slot[kept] = static_cast<std::int32_t>(i);
-      kept += code >= std::int32_t(PointCode::kObstacle) ? 1 : 0;
+  /// Stage 1 reads the cloud in place where its layout allows: an array of
+  /// points of one type, or a PointCloud2 buffer of native float x, y, z.
+  /// The last, partial block and every other cloud go through a padded copy.
+  template <class Cloud>
+  void for_each_block(const Cloud& cloud) {
+    BlockKernel& k = *kernel_;
+    constexpr std::size_t kSize = BlockKernel::kSize;
+    const std::size_t n = cloud_size(cloud);
+    if constexpr (detail::is_contiguous_cloud<Cloud>::value) {
+      StridedFloatReader in = array_reader(cloud_traits<Cloud>::points(cloud));
+      std::size_t first = 0;
+      if (in.first != nullptr) {
+        for (; first + kSize <= n; first += kSize, in.first += kSize * in.step) {
+          k.classify(in, setup_);
+          accumulate_block(first, kSize);
+        }
+      }
+      copy_rest(cloud, first);
+    } else if constexpr (std::is_same_v<Cloud, PointCloud2View>) {
+      const StridedFloatReader rows = cloud.float_reader();
+      if (rows.first == nullptr) return copy_rest(cloud, 0);  // double or byte-swapped: converted on the copy
+      // A dense buffer is one strided run; padded rows are walked one by one.
+      const bool dense = cloud.row_step() == std::size_t(cloud.point_step()) * cloud.width();
+      const std::size_t runs = dense ? 1 : cloud.height(), run_length = dense ? n : cloud.width();
+      for (std::size_t run = 0; run < runs; ++run) {
+        StridedFloatReader in = rows;
+        in.first += run * cloud.row_step();
+        std::size_t col = 0;
+        for (; col + kSize <= run_length; col += kSize, in.first += kSize * in.step) {
+          k.classify(in, setup_);
+          accumulate_block(run * run_length + col, kSize);
+        }
+        const std::size_t rest = run_length - col;
+        for (std::size_t i = 0; i < rest; ++i) {
+          k.in_x[i] = in.x(i);
+          k.in_y[i] = in.y(i);
+          k.in_z[i] = in.z(i);
+        }
+        if (rest > 0) {
+          k.classify_copy(rest, setup_);
+          accumulate_block(run * run_length + col, rest);
+        }
+      }
+    } else {
+      copy_rest(cloud, 0);
     }
-    a.run(bins_.fast_path());
-    std::uint32_t left_fov[kPointCodes] = {};
-    for (std::size_t j = 0; j < kept; ++j) {
-      std::uint32_t bin = static_cast<std::uint32_t>(a.bin[j]);
-      if (a.bin[j] < 0) {
-        bin = bins_.bin_from_u(a.u[j], a.x[j], a.y[j]);
+  }
+
+  /// Points [from, n) through the padded copy, a block at a time.
+  template <class Cloud>
+  void copy_rest(const Cloud& cloud, std::size_t from) {
+    BlockKernel& k = *kernel_;
+    std::size_t filled = 0, first = from;
+    const auto copy = [&](std::size_t, float x, float y, float z) {
+      k.in_x[filled] = x;
+      k.in_y[filled] = y;
+      k.in_z[filled] = z;
+      if (++filled == BlockKernel::kSize) {
+        k.classify_copy(filled, setup_);
+        accumulate_block(first, filled);
+        first += filled;
+        filled = 0;
+      }
+    };
+    if constexpr (detail::is_contiguous_cloud<Cloud>::value) {
+      const auto* points = cloud_traits<Cloud>::points(cloud);
+      for (std::size_t i = from; i < cloud_size(cloud); ++i) copy(i, point_x(points[i]), point_y(points[i]), point_z(points[i]));
+    } else {
+      for_each_point(cloud, copy);
+    }
+    if (filled > 0) {
+      k.classify_copy(filled, setup_);
+      accumulate_block(first, filled);
+    }
+  }
+
+  /// Stage 2 for one classified block: the bins of its kept points, then
+  /// the nearest obstacle, the floor points and the hole points per bin.
+  void accumulate_block(std::size_t first, std::size_t count) {
+    BlockKernel& k = *kernel_;
+    counts_[std::size_t(PointCode::kInvalid)] += k.invalid;
+    counts_[std::size_t(PointCode::kRange)] += k.out_of_range;
+    counts_[std::size_t(PointCode::kFloorOnly)] += k.floors_only;
+    k.keep(count);
+    k.bin_kept(fast_);
+    for (std::size_t j = 0; j < k.kept_count; ++j) {
+      const auto i = static_cast<std::size_t>(k.slot[j]);
+      auto bin = static_cast<std::uint32_t>(k.kept_bin[j]);
+      if (k.kept_bin[j] < 0) {
+        bin = bins_.bin_from_u(k.kept_u[j], k.kept_x[j], k.kept_y[j]);
         if (bin == AngleBins::kOutside) {
-          ++left_fov[std::size_t(a.code[j])];  // counted as kept above: moved to kFov below
+          ++counts_[std::size_t(PointCode::kFov)];
           continue;
         }
       }
-      const auto code = static_cast<PointCode>(a.code[j]);
-      const auto i = static_cast<std::size_t>(a.slot[j]);
-      if (code == PointCode::kObstacle) {
-        accumulator_.add_obstacle(bin, a.d2[j], static_cast<std::uint32_t>(first + i));
-      } else if (code == PointCode::kFloor) {
-        accumulator_.add_floor(bin, a.d2[j]);
-      } else {
-        const float z = transform_.apply(k.x[i], k.y[i], k.z[i]).z();
-        accumulator_.add_hole(bin, a.d2[j], z, floor_crossing_d2(transform_.translation().z(), z, a.d2[j]));
-      }
-    }
-    for (std::size_t c = 0; c < std::size_t(kPointCodes); ++c) {
-      const std::uint64_t n = std::uint64_t(histogram[0][c]) + histogram[1][c] + histogram[2][c] + histogram[3][c];
-      counts_[c] += n - left_fov[c];
-      counts_[std::size_t(PointCode::kFov)] += left_fov[c];
+      ++counts_[std::size_t(k.kind[i])];
+      accumulator_.add(static_cast<PointCode>(k.kind[i]), bin, k.d2[i], k.z[i], static_cast<std::uint32_t>(first + i),
+                       transform_.translation().z());
     }
   }
 
@@ -217,11 +245,11 @@ class Filter {
   VerticalBands bands_;
   PointTransform transform_;
   BinAccumulator accumulator_;
-  // Heap-allocated once: three kilobyte-sized blocks are too big for some
-  // robots' thread stacks and keep the Filter itself small and movable.
-  std::unique_ptr<ChunkKernel> kernel_ = std::make_unique<ChunkKernel>();
-  std::unique_ptr<AngleKernel> angles_ = std::make_unique<AngleKernel>();
-  ChunkKernel::Setup setup_{};
+  // Heap-allocated once: its kilobyte-sized arrays are too big for some
+  // robots' thread stacks, and the Filter stays small and movable.
+  std::unique_ptr<BlockKernel> kernel_ = std::make_unique<BlockKernel>();
+  BlockSetup setup_{};
+  AngleBins::FastPath fast_{};
   std::array<std::uint64_t, kPointCodes> counts_{};
   FrameStats stats_;
   LaserScan scan_;

@@ -58,11 +58,14 @@ inline void finish_frame(const std::array<std::uint64_t, kPointCodes>& counts, B
                          LaserScan& scan) {
   stats.dropped_invalid = counts[std::size_t(PointCode::kInvalid)];
   stats.dropped_range = counts[std::size_t(PointCode::kRange)];
-  stats.dropped_height = counts[std::size_t(PointCode::kHeight)];
   stats.dropped_fov = counts[std::size_t(PointCode::kFov)];
   stats.floor_points = counts[std::size_t(PointCode::kFloor)] + counts[std::size_t(PointCode::kFloorOnly)];
   stats.obstacle_points = counts[std::size_t(PointCode::kObstacle)];
   stats.hole_points = counts[std::size_t(PointCode::kHole)];
+  // The stages count what they keep and what fails before the band test;
+  // the rest failed it.
+  stats.dropped_height = stats.input_points - stats.dropped_invalid - stats.dropped_range - stats.dropped_fov -
+                         stats.floor_points - stats.obstacle_points - stats.hole_points;
   if (params.detect_holes) {
     const BinAccumulator::WallCounts walls = accumulator.place_walls(params);
     stats.hole_points_on_slope = accumulator.hole_points_on_slope();
