@@ -35,6 +35,9 @@ __attribute__((noinline)) double measured(const std::string& what, const bench::
   if (what == "pff") {
     travkit::pff::Filter filter(f.params);
     for (int i = 0; i < frames; ++i) sink += double(filter.process(cloud).ranges[0]);
+  } else if (what == "depth") {
+    travkit::pff::DepthImageFilter filter(f.params, bench::camera_intrinsics());
+    for (int i = 0; i < frames; ++i) sink += double(filter.process(f.depth_mm.data(), 640, 480).ranges[0]);
   } else if (what == "naive") {
     bench::NaiveScan naive(f.params);
     for (int i = 0; i < frames; ++i) sink += naive.process(cloud)[0];
@@ -48,7 +51,7 @@ __attribute__((noinline)) double measured(const std::string& what, const bench::
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: pff_instructions <row> pff|naive|stream [frames]\n");
+    std::fprintf(stderr, "usage: pff_instructions <row> pff|naive|stream|depth [frames] (depth: camera rows)\n");
     return 2;
   }
   const std::string what = argv[2];
@@ -57,6 +60,10 @@ int main(int argc, char** argv) {
     if (std::strcmp(r.name, argv[1]) != 0) continue;
     const bench::Frame f = bench::make_frame(r.row);
     const bool camera = r.row.sensor == bench::Sensor::kCamera;
+    if (what == "depth" && !camera) {
+      std::fprintf(stderr, "pff_instructions: depth needs a camera row\n");
+      return 2;
+    }
     // One frame first, outside the count: buffers are sized on it (warm-up).
     const double warm = camera ? measured(what, f, f.camera, 1) : measured(what, f, f.lidar, 1);
     const double sink = camera ? measured(what, f, f.camera, frames) : measured(what, f, f.lidar, frames);

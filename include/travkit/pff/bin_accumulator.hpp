@@ -1,6 +1,5 @@
 #pragma once
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -25,88 +24,88 @@ namespace travkit::pff {
 
 /// Stage 2 of PFF: the nearest obstacle per angle bin (Fig. 5) and the
 /// virtual walls of bins that look into a hole (Fig. 4). Distances are
-/// horizontal and kept squared until the end, so the per-point work is a
-/// compare and a store. The buffers are sized once per bin count and reused.
+/// horizontal and kept squared until the end, so an obstacle costs a
+/// compare. Floor and hole points are kept to the end of the frame, since
+/// where a bin's floor ends depends on every point; floor points are
+/// chained per bin, so the end of the frame reads only the bins with holes.
+/// The buffers are sized once and reused: no allocation within a frame.
 class BinAccumulator {
  public:
   static constexpr std::uint32_t kNoPoint = 0xFFFFFFFFu;      ///< winner of an empty bin
   static constexpr std::uint32_t kVirtualWall = 0xFFFFFFFEu;  ///< winner of a bin closed by a wall
 
   /// Starts a frame; allocates only when the bin count grows or when
-  /// `floor_capacity` (the frame's point count) exceeds every earlier frame's.
-  void reset(std::uint32_t bins, std::size_t floor_capacity, const PffParams& params) {
+  /// `capacity` (the frame's point count, 0 with holes off) exceeds every
+  /// earlier frame's. `sensor_z`: the sensor's height over the scan origin [m].
+  void reset(std::uint32_t bins, std::size_t capacity, const PffParams& params, float sensor_z) {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     nearest_d2_.assign(bins, kInf);
     winner_.assign(bins, kNoPoint);
     hole_votes_.assign(bins, 0);
     deep_votes_.assign(bins, 0);
     reasons_.assign(bins, WallReason::kNone);
+    hole_crossing_d2_.assign(bins, kInf);
+    border_d2_.assign(bins, -1.0f);
+    floor_head_.assign(bins, kNoPoint);
+    sensor_z_ = sensor_z;
     hole_depth_m_ = params.hole_depth_m;
     blind_depth_m_ = params.blind_hole_depth_m;
     slope_ = static_cast<float>(std::tan(deg_to_rad(double(params.ground_slope_deg))));
     skip_blind_zone_ = params.skip_blind_zone_rays;
-    on_slope_ = 0;
-    blind_zone_ = 0;
-    hole_crossing_d2_.assign(bins, kInf);
-    border_d2_.assign(bins, -1.0f);
-    floor_count_ = 0;
+    on_slope_ = blind_zone_ = 0;
+    floor_count_ = hole_count_ = 0;
     nearest_floor_d2_ = kInf;
-    hole_count_ = 0;
-    hole_limit_ = floor_capacity;
-    if (floor_.size() < floor_capacity) floor_.resize(floor_capacity);
-    if (hole_.size() < floor_capacity) hole_.resize(floor_capacity);
-  }
-
-  /// One kept point of stage 1 in its bin: `code` is kObstacle, kFloor or
-  /// kHole, `z` its height [m], `index` its place in the input and
-  /// `sensor_z` the sensor's height over the scan origin [m].
-  void add(PointCode code, std::uint32_t bin, float d2, float z, std::uint32_t index, float sensor_z) noexcept {
-    if (code == PointCode::kObstacle) {
-      add_obstacle(bin, d2, index);
-    } else if (code == PointCode::kFloor) {
-      add_floor(bin, d2);
-    } else {
-      add_hole(bin, d2, z, floor_crossing_d2(sensor_z, z, d2));
+    capacity_ = capacity;
+    if (floor_d2_.size() < capacity) {
+      floor_d2_.resize(capacity);
+      floor_next_.resize(capacity);
+      hole_.resize(capacity);
     }
   }
 
-  void add_obstacle(std::uint32_t bin, float d2, std::uint32_t index) noexcept {
-    if (d2 < nearest_d2_[bin]) {
-      nearest_d2_[bin] = d2;
-      winner_[bin] = index;
+  /// The kept points of one block: point `slot[j]` of the block (input
+  /// index first + slot[j]) lies in bin `bin[j]` (< 0: outside the field of
+  /// view, skipped), with its kind (PointCode::kObstacle, kFloor, kHole),
+  /// squared distance and height in `kind`, `d2`, `z`, indexed by slot.
+  /// One loop over raw pointers, so the compiler keeps them in registers.
+  void add_kept(std::size_t count, const std::int32_t* slot, const std::int32_t* bin, const std::int32_t* kind,
+                const float* d2, const float* z, std::uint32_t first) noexcept {
+    // Everything the loop updates in locals: a member written through
+    // `this` would be reloaded after every store the compiler cannot prove
+    // unrelated.
+    float* nearest = nearest_d2_.data();
+    std::uint32_t* winner = winner_.data();
+    float* floor_d2 = floor_d2_.data();
+    std::uint32_t* floor_next = floor_next_.data();
+    std::uint32_t* floor_head = floor_head_.data();
+    HolePoint* holes = hole_.data();
+    std::size_t floors = floor_count_, hole_count = hole_count_;
+    float nearest_floor = nearest_floor_d2_;
+    const std::size_t capacity = capacity_;
+    for (std::size_t j = 0; j < count; ++j) {
+      if (bin[j] < 0) continue;
+      const auto b = static_cast<std::uint32_t>(bin[j]);
+      const auto i = static_cast<std::size_t>(slot[j]);
+      const float d = d2[i];
+      if (kind[i] == std::int32_t(PointCode::kObstacle)) {
+        if (d < nearest[b]) {
+          nearest[b] = d;
+          winner[b] = first + static_cast<std::uint32_t>(i);
+        }
+      } else if (kind[i] == std::int32_t(PointCode::kFloor)) {
+        if (floors >= capacity) continue;  // room comes from reset()
+        floor_d2[floors] = d;
+        floor_next[floors] = floor_head[b];
+        floor_head[b] = static_cast<std::uint32_t>(floors++);
+        nearest_floor = std::min(nearest_floor, d);
+      } else {
+        if (hole_count >= capacity) continue;
+        holes[hole_count++] = HolePoint{b, d, z[i], 0.0f};
+      }
     }
-  }
-
-  /// A point below the floor band, at height `z` (< -hole_depth_m) and
-  /// squared horizontal distance `d2`; `crossing_d2`: squared distance at
-  /// which the ray to it crosses the floor plane. Kept until the frame ends,
-  /// like floor points: whether it is a hole depends on where the floor
-  /// before it ended (place_walls). Room comes from reset(): with none
-  /// (holes off) the point is not kept.
-  void add_hole(std::uint32_t bin, float d2, float z, float crossing_d2) noexcept {
-    if (hole_count_ >= hole_limit_) return;
-    HolePoint& h = hole_[hole_count_++];
-    h.bin = bin;
-    h.d2 = d2;
-    h.z = z;
-    h.crossing_d2 = crossing_d2;
-  }
-
-  /// Floor points are kept until the frame ends: the floor border of a bin
-  /// is the farthest floor point nearer than where the rays to that bin's
-  /// hole points cross the floor plane, which is only known once every
-  /// point has been seen. Capacity comes from
-  /// reset(), so this never allocates within a frame.
-  void add_floor(std::uint32_t bin, float d2) noexcept {
-    assert(floor_count_ < floor_.size() && "reset() must reserve room for every point");
-    if (floor_count_ == floor_.size()) return;
-    // Field by field into the buffer: building the pair first and copying it
-    // makes the CPU reload two 4-byte stores as one 8-byte word, a
-    // store-forwarding stall that once cost a fifth of the whole frame.
-    FloorPoint& f = floor_[floor_count_++];
-    f.bin = bin;
-    f.d2 = d2;
-    nearest_floor_d2_ = std::min(nearest_floor_d2_, d2);
+    floor_count_ = floors;
+    hole_count_ = hole_count;
+    nearest_floor_d2_ = nearest_floor;
   }
 
   /// What place_walls() did.
@@ -135,7 +134,8 @@ class BinAccumulator {
     // 1. Where the floor before each bin's holes ends, judged by every
     //    point below the band.
     for (std::size_t k = 0; k < hole_count_; ++k) {
-      const HolePoint& h = hole_[k];
+      HolePoint& h = hole_[k];
+      h.crossing_d2 = floor_crossing_d2(sensor_z_, h.z, h.d2);
       hole_crossing_d2_[h.bin] = std::min(hole_crossing_d2_[h.bin], h.crossing_d2);
     }
     find_borders(0);
@@ -147,8 +147,8 @@ class BinAccumulator {
     //    its minimum range, under its own mount): the missing floor is no
     //    evidence, and what it returned can be a reflection in a polished
     //    floor (a mirror keeps the horizontal distance and flips the
-    //    height). Such points do not vote.
-    // No floor seen anywhere: nothing to judge by.
+    //    height). Such points do not vote. No floor seen anywhere: nothing
+    //    to judge by.
     const float nearest_floor_d2 = floor_count_ == 0 || !skip_blind_zone_ ? 0.0f : nearest_floor_d2_;
     std::fill(hole_crossing_d2_.begin(), hole_crossing_d2_.end(), std::numeric_limits<float>::infinity());
     for (std::size_t k = 0; k < hole_count_; ++k) {
@@ -205,17 +205,6 @@ class BinAccumulator {
     return counts;
   }
 
-  /// The farthest floor return nearer than hole_crossing_d2_, per bin with
-  /// at least `min_votes` hole votes.
-  void find_borders(std::uint32_t min_votes) noexcept {
-    for (std::size_t k = 0; k < floor_count_; ++k) {
-      const FloorPoint& f = floor_[k];
-      if (hole_votes_[f.bin] >= min_votes && f.d2 < hole_crossing_d2_[f.bin] && f.d2 > border_d2_[f.bin]) {
-        border_d2_[f.bin] = f.d2;
-      }
-    }
-  }
-
   /// Hole points of this frame whose rays crossed the floor plane nearer
   /// than any floor return of the frame.
   [[nodiscard]] std::uint64_t hole_points_in_blind_zone() const noexcept { return blind_zone_; }
@@ -232,35 +221,51 @@ class BinAccumulator {
   [[nodiscard]] std::uint32_t hole_votes(std::uint32_t b) const noexcept { return hole_votes_[b]; }
 
  private:
-  struct FloorPoint {
+  /// Per bin with a hole crossing and at least `min_votes` hole votes, the
+  /// farthest floor return nearer than the crossing, walking that bin's
+  /// chain of floor points only.
+  void find_borders(std::uint32_t min_votes) noexcept {
+    const auto bins = static_cast<std::uint32_t>(nearest_d2_.size());
+    for (std::uint32_t b = 0; b < bins; ++b) {
+      const float crossing = hole_crossing_d2_[b];
+      if (hole_votes_[b] < min_votes || !(crossing < std::numeric_limits<float>::infinity())) continue;
+      float border = border_d2_[b];
+      for (std::uint32_t k = floor_head_[b]; k != kNoPoint; k = floor_next_[k]) {
+        const float d = floor_d2_[k];
+        if (d < crossing && d > border) border = d;
+      }
+      border_d2_[b] = border;
+    }
+  }
+
+  struct HolePoint {
     std::uint32_t bin;
-    float d2;
+    float d2, z;
+    float crossing_d2;  ///< set by place_walls
   };
+
   std::vector<float> nearest_d2_;
   std::vector<std::uint32_t> winner_;
   std::vector<std::uint32_t> hole_votes_;
   std::vector<std::uint32_t> deep_votes_;  ///< hole votes deeper than blind_hole_depth_m
   std::vector<WallReason> reasons_;
+  std::vector<float> hole_crossing_d2_;
+  std::vector<float> border_d2_;
+  // This frame's floor points: the first floor_count_ entries, each chained
+  // to the previous one of its bin (floor_head_ holds the last).
+  std::vector<float> floor_d2_;
+  std::vector<std::uint32_t> floor_next_;
+  std::vector<std::uint32_t> floor_head_;
+  std::vector<HolePoint> hole_;  ///< this frame's: the first hole_count_
+  std::size_t floor_count_ = 0, hole_count_ = 0;
+  std::size_t capacity_ = 0;  ///< this frame's room: 0 with holes off
+  float nearest_floor_d2_ = std::numeric_limits<float>::infinity();
+  float sensor_z_ = 0.0f;
   float hole_depth_m_ = 0.08f;
   float blind_depth_m_ = 0.2f;
   float slope_ = 0.0f;  ///< tan(ground_slope_deg)
-  std::uint64_t blind_zone_ = 0;
   bool skip_blind_zone_ = true;
-  std::uint64_t on_slope_ = 0;
-  std::vector<float> hole_crossing_d2_;
-  std::vector<float> border_d2_;
-  struct HolePoint {
-    std::uint32_t bin;
-    float d2;
-    float z;
-    float crossing_d2;
-  };
-  std::vector<FloorPoint> floor_;
-  std::vector<HolePoint> hole_;  ///< like floor_: the first hole_count_ are this frame's
-  std::size_t hole_count_ = 0;
-  std::size_t hole_limit_ = 0;  ///< this frame's room: 0 with holes off
-  std::size_t floor_count_ = 0;
-  float nearest_floor_d2_ = std::numeric_limits<float>::infinity();  ///< of this frame's floor points
+  std::uint64_t on_slope_ = 0, blind_zone_ = 0;
 };
 
 }  // namespace travkit::pff

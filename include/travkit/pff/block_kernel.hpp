@@ -97,9 +97,9 @@ struct BlockKernel {
   alignas(64) float in_y[kSize];
   alignas(64) float in_z[kSize];
   std::size_t kept_count = 0;
-  /// Counts of the last classify(), over all kSize lanes: the caller counts
-  /// the kept points by kind.
-  std::uint32_t invalid = 0, out_of_range = 0, floors_only = 0;
+  /// Counts of the last classify(), over all kSize lanes (floors: also
+  /// those only counted, with holes off).
+  std::uint32_t invalid = 0, out_of_range = 0, obstacles = 0, floors = 0, holes = 0;
 
   /// Out of line (vector_kernel.hpp): inlined into a large caller, the loop
   /// can lose its vectorisation, and a call per block costs nothing.
@@ -115,13 +115,13 @@ struct BlockKernel {
     // Every constant in a local: the loop then reads no memory but the points.
     const float range_min2 = s.range_min2, range_max2 = s.range_max2, robot_height = s.robot_height,
                 min_obstacle = s.min_obstacle, floor_low = s.floor_low, floor_high = s.floor_high;
-    const std::int32_t floor_mask = s.keep_floor ? -1 : 0, floor_kind = floor_mask & std::int32_t(PointCode::kFloor);
+    const std::int32_t floor_kind = s.keep_floor ? std::int32_t(PointCode::kFloor) : 0;
     // Masks (0 or -1) from the quiet comparisons, which cannot trap on NaN,
     // combined with &, | and ~: a branch, a short-circuit or a comparison
     // that may trap keeps a loop from vectorising. `b ? -1 : 0` is the
     // comparison's own vector mask; -int(b) would cost two more operations.
     const auto mask = [](bool b) -> std::int32_t { return b ? -1 : 0; };
-    std::int32_t n_invalid = 0, n_dropped = 0, n_floor_only = 0;
+    std::int32_t n_invalid = 0, n_dropped = 0, n_obstacle = 0, n_floor = 0, n_hole = 0;
     for (std::size_t i = 0; i < kSize; ++i) {
       const float sx = in.x(i), sy = in.y(i), sz = in.z(i);
       // The scan frame's origin is under the sensor: no horizontal offset.
@@ -138,7 +138,9 @@ struct BlockKernel {
       const std::int32_t hole = mask(std::isless(pz, floor_low));
       n_invalid -= ~finite;
       n_dropped -= ~kept;
-      n_floor_only -= kept & floor & ~floor_mask;
+      n_obstacle -= kept & obstacle;
+      n_floor -= kept & floor;
+      n_hole -= kept & hole;
       kind[i] = kept & ((obstacle & std::int32_t(PointCode::kObstacle)) | (floor & floor_kind) |
                         (hole & std::int32_t(PointCode::kHole)));
       x[i] = px;
@@ -148,7 +150,9 @@ struct BlockKernel {
     }
     invalid = std::uint32_t(n_invalid);
     out_of_range = std::uint32_t(n_dropped - n_invalid);
-    floors_only = std::uint32_t(n_floor_only);
+    obstacles = std::uint32_t(n_obstacle);
+    floors = std::uint32_t(n_floor);
+    holes = std::uint32_t(n_hole);
   }
 
 

@@ -151,7 +151,7 @@ class DepthImageFilter {
     if (n > 0 && depth == nullptr) detail::throw_error("DepthImageFilter: depth is null");
     stats_ = FrameStats{};
     stats_.input_points = n;
-    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0, params_);
+    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0, params_, transform_.translation().z());
     counts_.fill(0);
     for (std::size_t first = 0; first < n; first += kBlock) {
       accumulate_block(depth, first, std::min(kBlock, n - first), scale);
@@ -244,11 +244,8 @@ class DepthImageFilter {
     classify(vertical, horizontal_squared, bin, k);
     counts_[std::size_t(PointCode::kInvalid)] -= kBlock - count;
     k.keep(count);
-    const float tz = transform_.translation().z();
-    for (std::size_t j = 0; j < k.kept_count; ++j) {
-      const auto i = static_cast<std::size_t>(k.slot[j]);
-      accumulator_.add(static_cast<PointCode>(k.kind[i]), bin[i], k.d2[i], k.z[i], static_cast<std::uint32_t>(first + i), tz);
-    }
+    for (std::size_t j = 0; j < k.kept_count; ++j) k.kept_bin[j] = static_cast<std::int32_t>(bin[k.slot[j]]);
+    accumulator_.add_kept(k.kept_count, k.slot, k.kept_bin, k.kind, k.d2, k.z, static_cast<std::uint32_t>(first));
   }
 
   PffParams params_;

@@ -110,7 +110,7 @@ class Filter {
     const std::size_t n = cloud_size(cloud);
     stats_ = FrameStats{};
     stats_.input_points = n;
-    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0, params_);
+    accumulator_.reset(bins_.size(), params_.detect_holes ? n : 0, params_, transform_.translation().z());
     counts_.fill(0);
     setup_ = BlockSetup{transform_,           range_min_d2(),           range_max_d2(),
                         params_.robot_height_m, params_.min_obstacle_height_m, -params_.hole_depth_m,
@@ -204,23 +204,23 @@ class Filter {
     BlockKernel& k = *kernel_;
     counts_[std::size_t(PointCode::kInvalid)] += k.invalid;
     counts_[std::size_t(PointCode::kRange)] += k.out_of_range;
-    counts_[std::size_t(PointCode::kFloorOnly)] += k.floors_only;
+    counts_[std::size_t(PointCode::kObstacle)] += k.obstacles;
+    counts_[std::size_t(PointCode::kFloor)] += k.floors;
+    counts_[std::size_t(PointCode::kHole)] += k.holes;
     k.keep(count);
     k.bin_kept(fast_);
+    // The few points whose fast angle lies near an edge get the exact rule;
+    // those outside the field of view move from their band's count to kFov.
     for (std::size_t j = 0; j < k.kept_count; ++j) {
-      const auto i = static_cast<std::size_t>(k.slot[j]);
-      auto bin = static_cast<std::uint32_t>(k.kept_bin[j]);
-      if (k.kept_bin[j] < 0) {
-        bin = bins_.bin_from_u(k.kept_u[j], k.kept_x[j], k.kept_y[j]);
-        if (bin == AngleBins::kOutside) {
-          ++counts_[std::size_t(PointCode::kFov)];
-          continue;
-        }
+      if (k.kept_bin[j] >= 0) continue;
+      const std::uint32_t bin = bins_.bin_from_u(k.kept_u[j], k.kept_x[j], k.kept_y[j]);
+      if (bin == AngleBins::kOutside) {
+        --counts_[std::size_t(k.kind[std::size_t(k.slot[j])])];
+        ++counts_[std::size_t(PointCode::kFov)];
       }
-      ++counts_[std::size_t(k.kind[i])];
-      accumulator_.add(static_cast<PointCode>(k.kind[i]), bin, k.d2[i], k.z[i], static_cast<std::uint32_t>(first + i),
-                       transform_.translation().z());
+      k.kept_bin[j] = bin == AngleBins::kOutside ? -1 : static_cast<std::int32_t>(bin);
     }
+    accumulator_.add_kept(k.kept_count, k.slot, k.kept_bin, k.kind, k.d2, k.z, static_cast<std::uint32_t>(first));
   }
 
   template <class Cloud>
