@@ -50,6 +50,11 @@ target_link_libraries(travkit_tests PRIVATE travkit::travkit travkit::sim travki
 target_include_directories(travkit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/examples)
 target_compile_definitions(travkit_tests PRIVATE TRAVKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(travkit_tests)
+# PFF's vector loops run their AVX2 build on a CPU that has it
+# (pff/vector_kernel.hpp); the PFF tests again on the baseline build, so
+# both are tested on any x86-64 machine.
+add_test(NAME pff_tests_on_baseline_isa COMMAND travkit_tests "[pff]")
+set_tests_properties(pff_tests_on_baseline_isa PROPERTIES ENVIRONMENT TRAVKIT_PFF_NO_AVX2=1 LABELS pff)
 
 # PCL headers are heavy: the adapter's tests live in one translation unit.
 if(TARGET travkit::pcl)

@@ -25,11 +25,15 @@
 #endif
 
 #if defined(__x86_64__) && defined(__GNUC__)
+#include <cstdlib>
+
 namespace travkit::detail {
 /// Asked once per process; a function-local static is one object across
-/// translation units.
+/// translation units. The environment variable TRAVKIT_PFF_NO_AVX2 (any
+/// value) keeps the baseline build, so tests can run it on an AVX2 machine.
 inline bool cpu_has_avx2() noexcept {
   static const bool has = [] {
+    if (std::getenv("TRAVKIT_PFF_NO_AVX2") != nullptr) return false;
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") != 0;
   }();
