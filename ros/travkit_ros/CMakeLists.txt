@@ -31,7 +31,7 @@ if(CATKIN_DEVEL_PREFIX)  # set by catkin_make / catkin build
   catkin_package(CATKIN_DEPENDS roscpp sensor_msgs)
 endif()
 
-foreach(_node IN ITEMS pff_cloud_to_scan pff_depth_to_scan)
+foreach(_node IN ITEMS pff_node depth_pff_node)
   add_executable(${_node} src/${_node}.cpp)
   target_link_libraries(${_node} PRIVATE travkit::travkit PkgConfig::TRAVKIT_ROS_ROSCPP)
   if(TARGET travkit_warnings)
@@ -58,7 +58,7 @@ if(TRAVKIT_ROS_BUILD_TESTS)
     target_link_libraries(travkit_ros_scan_reference PRIVATE travkit_warnings)
   endif()
   add_test(NAME ros_nodes_against_roscore
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/roscore_test.sh $<TARGET_FILE_DIR:pff_cloud_to_scan>
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/roscore_test.sh $<TARGET_FILE_DIR:pff_node>
                    $<TARGET_FILE:travkit_ros_scan_reference> ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data)
   set_tests_properties(ros_nodes_against_roscore PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 240)
 endif()

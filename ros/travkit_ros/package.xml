@@ -3,8 +3,8 @@
   <name>travkit_ros</name>
   <version>0.1.0</version>
   <description>
-    ROS 1 nodes over travkit's Point-cloud Fast Filter: pff_cloud_to_scan (PointCloud2 to LaserScan,
-    in place of pointcloud_to_laserscan) and pff_depth_to_scan (depth Image + CameraInfo to LaserScan,
+    ROS 1 nodes over travkit's Point-cloud Fast Filter: pff_node (PointCloud2 to LaserScan,
+    in place of pointcloud_to_laserscan) and depth_pff_node (depth Image + CameraInfo to LaserScan,
     in place of depthimage_to_laserscan). See docs/ros.md.
   </description>
   <maintainer email="travkit@example.invalid">travkit</maintainer>

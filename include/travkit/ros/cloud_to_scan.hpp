@@ -1,7 +1,7 @@
 #pragma once
 // PointCloud2 -> LaserScan with pointcloud_to_laserscan's parameter names,
 // units and output conventions, through pff::Filter: the logic of the ROS 1
-// node pff_cloud_to_scan (ros/travkit_ros), kept free of ROS so a ROS 2
+// node pff_node (ros/travkit_ros), kept free of ROS so a ROS 2
 // node can use it as it is (docs/ros.md).
 #include <cmath>
 #include <optional>

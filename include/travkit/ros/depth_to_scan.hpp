@@ -1,7 +1,7 @@
 #pragma once
 // depth Image + CameraInfo -> LaserScan with depthimage_to_laserscan's
 // parameter names where they apply, through pff::DepthImageFilter: the
-// logic of the ROS 1 node pff_depth_to_scan (ros/travkit_ros), free of ROS.
+// logic of the ROS 1 node depth_pff_node (ros/travkit_ros), free of ROS.
 #include <algorithm>
 #include <cmath>
 #include <optional>

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Publishes the bundled frames to pff_cloud_to_scan and pff_depth_to_scan
+"""Publishes the bundled frames to pff_node and depth_pff_node
 through a running roscore and checks every scan they publish against the
 library's own result for the same frame (travkit_ros_scan_reference), float
 for float. Run by roscore_test.sh, which starts the master and the nodes.
@@ -164,14 +164,14 @@ def main():
     failures = []
     rospy.init_node("travkit_roscore_test", anonymous=True, disable_signals=True)
 
-    # --- PointCloud2 -> pff_cloud_to_scan, the VLP-16 frame.
+    # --- PointCloud2 -> pff_node, the VLP-16 frame.
     cloud = read_pcd(args.data + "/vlp16_indoor_room.pcd")
     expected = reference([args.reference, "cloud", args.data + "/vlp16_indoor_room.pcd", "0.40", "0.05", "0.40",
                           repr(math.pi), repr(math.radians(0.4)), "0.05", "30"])
     cloud_pub = rospy.Publisher("/points", PointCloud2, queue_size=10)
     scans = Collector("/scan")
     if not wait_connected(cloud_pub, scans):
-        print("FAIL: pff_cloud_to_scan did not connect to /points and /scan within 20 s")
+        print("FAIL: pff_node did not connect to /points and /scan within 20 s")
         return 1
     stamps, sent = [], {}
     for i in range(args.frames):
@@ -222,7 +222,7 @@ def main():
     else:
         print("malformed cloud: dropped, and the next cloud got its scan")
 
-    # --- depth Image + CameraInfo -> pff_depth_to_scan, the Kinect frame,
+    # --- depth Image + CameraInfo -> depth_pff_node, the Kinect frame,
     # published big-endian with 6 bytes of row padding.
     width, height, pixels = read_pgm(args.data + "/kinect_grabber_depth_mm.pgm")
     padding = 6
@@ -237,7 +237,7 @@ def main():
     info_pub = rospy.Publisher("/camera/depth/camera_info", CameraInfo, queue_size=10)
     depth_scans = Collector("/depth_scan")
     if not wait_connected(image_pub, depth_scans) or not wait_connected(info_pub, depth_scans):
-        print("FAIL: pff_depth_to_scan did not connect within 20 s")
+        print("FAIL: depth_pff_node did not connect within 20 s")
         return 1
     depth_stamps, depth_sent = [], {}
     for i in range(max(5, args.frames // 2)):

@@ -64,18 +64,18 @@ echo "roscore_test: master at $ROS_MASTER_URI"
 # A parameter error stops the node at start-up with exit status 2 and a
 # message that names the parameter.
 status=0
-timeout 30 "$node_dir/pff_cloud_to_scan" __name:=bad_params _angle_increment:=-0.1 >"$scratch/bad.log" 2>&1 || status=$?
+timeout 30 "$node_dir/pff_node" __name:=bad_params _angle_increment:=-0.1 >"$scratch/bad.log" 2>&1 || status=$?
 if [ "$status" -ne 2 ] || ! grep -q "angle_increment" "$scratch/bad.log"; then
   echo "roscore_test: FAIL: a negative ~angle_increment gave exit status $status:"; cat "$scratch/bad.log"; exit 1
 fi
 echo "roscore_test: a bad parameter is reported at start-up: $(grep -m1 angle_increment "$scratch/bad.log")"
 
-start "$scratch/cloud_node.log" "$node_dir/pff_cloud_to_scan" cloud_in:=/points scan:=/scan \
+start "$scratch/cloud_node.log" "$node_dir/pff_node" cloud_in:=/points scan:=/scan \
   _angle_min:=-3.141592653589793 _angle_max:=3.141592653589793 _angle_increment:=0.006981317007977318 \
   _min_height:=0.05 _max_height:=0.40 _range_min:=0.05 _range_max:=30.0 _sensor_height:=0.40 \
   _output_frame_id:=base_scan _min_heigth:=0.5
 cloud_node=$started
-start "$scratch/depth_node.log" "$node_dir/pff_depth_to_scan" image:=/camera/depth/image_raw scan:=/depth_scan \
+start "$scratch/depth_node.log" "$node_dir/depth_pff_node" image:=/camera/depth/image_raw scan:=/depth_scan \
   _sensor_height:=0.6 _range_min:=0.45 _range_max:=10.0
 depth_node=$started
 

@@ -1,4 +1,4 @@
-// pff_cloud_to_scan: sensor_msgs/PointCloud2 on `cloud_in` -> sensor_msgs/LaserScan
+// pff_node: sensor_msgs/PointCloud2 on `cloud_in` -> sensor_msgs/LaserScan
 // on `scan`, in place of pointcloud_to_laserscan, through travkit's PFF
 // (travkit::ros::CloudToScan). Parameters and their units: docs/ros.md.
 #include <chrono>
@@ -39,7 +39,7 @@ Config read_config(travkit_ros::Parameters& p) {
   }
   (void)p.get<double>("transform_tolerance", 0.01);  // meaningful with target_frame only
   const int concurrency = p.get<int>("concurrency_level", 1);
-  if (concurrency != 1) ROS_WARN("pff_cloud_to_scan: ~concurrency_level = %d: one cloud is filtered at a time", concurrency);
+  if (concurrency != 1) ROS_WARN("pff_node: ~concurrency_level = %d: one cloud is filtered at a time", concurrency);
   s.min_height = p.get<double>("min_height", s.min_height);
   s.max_height = p.get<double>("max_height", s.max_height);
   s.angle_min = p.get<double>("angle_min", s.angle_min);
@@ -91,14 +91,14 @@ class CloudToScanNode {
     } catch (const travkit::Error& e) {
       // A malformed cloud is the producer's bug: say so and keep running.
       ++timing_.dropped;
-      ROS_ERROR_THROTTLE(1.0, "pff_cloud_to_scan: dropped a cloud from frame '%s': %s",
+      ROS_ERROR_THROTTLE(1.0, "pff_node: dropped a cloud from frame '%s': %s",
                          message->header.frame_id.c_str(), e.what());
       return;
     }
     timing_.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     if (config_.report_period_s > 0.0) {
       ROS_INFO_THROTTLE(config_.report_period_s,
-                        "pff_cloud_to_scan: %llu clouds (%llu dropped), %.2f ms mean, %.2f ms max; last: %llu points, "
+                        "pff_node: %llu clouds (%llu dropped), %.2f ms mean, %.2f ms max; last: %llu points, "
                         "%u beams filled, %u virtual walls",
                         static_cast<unsigned long long>(timing_.frames), static_cast<unsigned long long>(timing_.dropped),
                         timing_.mean_ms(), timing_.max_ms, static_cast<unsigned long long>(converter_.stats().input_points),
@@ -119,7 +119,7 @@ class CloudToScanNode {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ::ros::init(argc, argv, "pff_cloud_to_scan");
+  ::ros::init(argc, argv, "pff_node");
   ::ros::NodeHandle nh;
   ::ros::NodeHandle private_nh("~");
   std::optional<CloudToScanNode> node;
@@ -127,17 +127,17 @@ int main(int argc, char** argv) {
     travkit_ros::Parameters parameters(private_nh);
     const Config config = read_config(parameters);
     for (const std::string& name : parameters.unknown()) {
-      ROS_WARN("pff_cloud_to_scan: parameter ~%s is not one of this node's (a typo?); ignored", name.c_str());
+      ROS_WARN("pff_node: parameter ~%s is not one of this node's (a typo?); ignored", name.c_str());
     }
     node.emplace(nh, config);  // CloudToScan validates: travkit::Error names the parameter
   } catch (const std::exception& e) {
-    ROS_FATAL("pff_cloud_to_scan: %s", e.what());
-    std::fprintf(stderr, "pff_cloud_to_scan: %s\n", e.what());
+    ROS_FATAL("pff_node: %s", e.what());
+    std::fprintf(stderr, "pff_node: %s\n", e.what());
     return 2;
   }
   ::ros::spin();
   const travkit_ros::Timing& t = node->timing();
-  std::printf("pff_cloud_to_scan: %llu clouds, %llu dropped, processing %.3f ms mean, %.3f ms max\n",
+  std::printf("pff_node: %llu clouds, %llu dropped, processing %.3f ms mean, %.3f ms max\n",
               static_cast<unsigned long long>(t.frames), static_cast<unsigned long long>(t.dropped), t.mean_ms(), t.max_ms);
   return 0;
 }

@@ -1,11 +1,11 @@
-<!-- pff_depth_to_scan in place of depthimage_to_laserscan: the same topics
+<!-- depth_pff_node in place of depthimage_to_laserscan: the same topics
      (image, camera_info beside it, scan) and range_min, range_max, scan_time,
      output_frame_id; scan_height is replaced by min_height..max_height. docs/ros.md. -->
 <launch>
   <arg name="image" default="/camera/depth/image_raw"/>
   <arg name="scan" default="/scan"/>
   <arg name="sensor_height" default="0.30"/>
-  <node pkg="travkit_ros" type="pff_depth_to_scan" name="pff_depth_to_scan" output="screen">
+  <node pkg="travkit_ros" type="depth_pff_node" name="depth_pff_node" output="screen">
     <remap from="image" to="$(arg image)"/>
     <remap from="scan" to="$(arg scan)"/>
     <param name="range_min" value="0.45"/>            <!-- [m] -->

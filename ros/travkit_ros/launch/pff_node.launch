@@ -1,11 +1,11 @@
-<!-- pff_cloud_to_scan in place of pointcloud_to_laserscan: the same topics
+<!-- pff_node in place of pointcloud_to_laserscan: the same topics
      (cloud_in, scan) and parameter names; heights are above the floor and the
      sensor's pose in the base frame is given instead of target_frame. docs/ros.md. -->
 <launch>
   <arg name="cloud" default="/velodyne_points"/>
   <arg name="scan" default="/scan"/>
   <arg name="sensor_height" default="0.40"/>
-  <node pkg="travkit_ros" type="pff_cloud_to_scan" name="pff_cloud_to_scan" output="screen">
+  <node pkg="travkit_ros" type="pff_node" name="pff_node" output="screen">
     <remap from="cloud_in" to="$(arg cloud)"/>
     <remap from="scan" to="$(arg scan)"/>
     <param name="min_height" value="0.05"/>           <!-- [m] above the floor -->

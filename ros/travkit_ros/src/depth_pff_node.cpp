@@ -1,4 +1,4 @@
-// pff_depth_to_scan: a depth sensor_msgs/Image on `image` and its
+// depth_pff_node: a depth sensor_msgs/Image on `image` and its
 // sensor_msgs/CameraInfo -> sensor_msgs/LaserScan on `scan`, in place of
 // depthimage_to_laserscan, through travkit's PFF (travkit::ros::DepthToScan).
 // As there, the CameraInfo topic is `camera_info` next to the image topic
@@ -32,7 +32,7 @@ Config read_config(travkit_ros::Parameters& p) {
   Config c;
   travkit::ros::DepthToScanParams& s = c.scan;
   if (p.get<int>("scan_height", 1) != 1) {
-    ROS_WARN("pff_depth_to_scan: ~scan_height is replaced by the height band ~min_height..~max_height above the "
+    ROS_WARN("depth_pff_node: ~scan_height is replaced by the height band ~min_height..~max_height above the "
              "floor: every image row takes part; ignored");
   }
   s.range_min = p.get<double>("range_min", s.range_min);
@@ -61,7 +61,7 @@ class DepthToScanNode {
     info_subscriber_ = nh.subscribe(info_topic, 2, &DepthToScanNode::on_info, this);
     image_subscriber_ =
         nh.subscribe(image_topic, static_cast<std::uint32_t>(config.queue_size), &DepthToScanNode::on_image, this);
-    ROS_INFO("pff_depth_to_scan: depth from %s, intrinsics from %s", image_topic.c_str(), info_topic.c_str());
+    ROS_INFO("depth_pff_node: depth from %s, intrinsics from %s", image_topic.c_str(), info_topic.c_str());
   }
 
   const travkit_ros::Timing& timing() const { return timing_; }
@@ -71,7 +71,7 @@ class DepthToScanNode {
 
   void on_image(const sensor_msgs::Image::ConstPtr& message) {
     if (!info_) {
-      ROS_WARN_THROTTLE(2.0, "pff_depth_to_scan: no CameraInfo yet; image dropped");
+      ROS_WARN_THROTTLE(2.0, "depth_pff_node: no CameraInfo yet; image dropped");
       ++timing_.dropped;
       return;
     }
@@ -83,12 +83,12 @@ class DepthToScanNode {
       publisher_.publish(out_);
     } catch (const travkit::Error& e) {
       ++timing_.dropped;
-      ROS_ERROR_THROTTLE(1.0, "pff_depth_to_scan: dropped an image: %s", e.what());
+      ROS_ERROR_THROTTLE(1.0, "depth_pff_node: dropped an image: %s", e.what());
       return;
     }
     timing_.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     if (config_.report_period_s > 0.0) {
-      ROS_INFO_THROTTLE(config_.report_period_s, "pff_depth_to_scan: %llu images (%llu dropped), %.2f ms mean, %.2f ms max",
+      ROS_INFO_THROTTLE(config_.report_period_s, "depth_pff_node: %llu images (%llu dropped), %.2f ms mean, %.2f ms max",
                         static_cast<unsigned long long>(timing_.frames), static_cast<unsigned long long>(timing_.dropped),
                         timing_.mean_ms(), timing_.max_ms);
     }
@@ -107,7 +107,7 @@ class DepthToScanNode {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ::ros::init(argc, argv, "pff_depth_to_scan");
+  ::ros::init(argc, argv, "depth_pff_node");
   ::ros::NodeHandle nh;
   ::ros::NodeHandle private_nh("~");
   std::optional<DepthToScanNode> node;
@@ -115,17 +115,17 @@ int main(int argc, char** argv) {
     travkit_ros::Parameters parameters(private_nh);
     const Config config = read_config(parameters);
     for (const std::string& name : parameters.unknown()) {
-      ROS_WARN("pff_depth_to_scan: parameter ~%s is not one of this node's (a typo?); ignored", name.c_str());
+      ROS_WARN("depth_pff_node: parameter ~%s is not one of this node's (a typo?); ignored", name.c_str());
     }
     node.emplace(nh, config);
   } catch (const std::exception& e) {
-    ROS_FATAL("pff_depth_to_scan: %s", e.what());
-    std::fprintf(stderr, "pff_depth_to_scan: %s\n", e.what());
+    ROS_FATAL("depth_pff_node: %s", e.what());
+    std::fprintf(stderr, "depth_pff_node: %s\n", e.what());
     return 2;
   }
   ::ros::spin();
   const travkit_ros::Timing& t = node->timing();
-  std::printf("pff_depth_to_scan: %llu images, %llu dropped, processing %.3f ms mean, %.3f ms max\n",
+  std::printf("depth_pff_node: %llu images, %llu dropped, processing %.3f ms mean, %.3f ms max\n",
               static_cast<unsigned long long>(t.frames), static_cast<unsigned long long>(t.dropped), t.mean_ms(), t.max_ms);
   return 0;
 }
