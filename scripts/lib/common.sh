@@ -21,8 +21,8 @@ TRAVKIT_DEBIAN_PACKAGES=(
 # (docs/ros.md). Installed apart from the list above, so a system without
 # them (another Debian release) still runs everything else.
 TRAVKIT_ROS_DEBIAN_PACKAGES=(
-  libroscpp-dev libsensor-msgs-dev libnav-msgs-dev catkin   # the nodes, the message tests
-  python3-rospy python3-roslaunch python3-rostopic python3-rosbag python3-sensor-msgs  # roscore and the test's publisher
+  libroscpp-dev libsensor-msgs-dev libstd-msgs-dev libnav-msgs-dev catkin   # the nodes, the message tests
+  python3-rospy python3-roslaunch python3-rostopic python3-rosbag python3-sensor-msgs python3-std-msgs  # roscore, the test's publisher, its bag
 )
 
 travkit_missing_packages() {

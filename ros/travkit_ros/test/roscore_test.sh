@@ -2,24 +2,34 @@
 # The nodes against a real roscore on a loopback port picked for this run:
 # parameter errors reported at start-up, then the bundled VLP-16 frame and
 # Kinect depth frame published through the master, every scan compared with
-# the library's own (publish_and_compare.py).
+# the library's own (publish_and_compare.py); then a bag of the stair racer's
+# barometer log played into floor_node, its floor events compared with the
+# library's (floor_bag_and_compare.py).
 #
-#   roscore_test.sh NODE_DIR REFERENCE_PROGRAM DATA_DIR
+#   roscore_test.sh NODE_DIR REFERENCE_PROGRAM DATA_DIR [FLOOR_REFERENCE_PROGRAM]
 #
-# Exit status: 0 passed, 1 failed, 77 skipped (no roscore or rospy: ctest's
-# SKIP_RETURN_CODE). Everything it starts runs under `timeout`, in a process
-# group of its own ended by its id on exit, so a hung node or master cannot
-# outlive the test or hold up CI.
+# Without FLOOR_REFERENCE_PROGRAM the floor_node part is left out.
+#
+# Exit status: 0 passed, 1 failed, 77 skipped (no roscore or rospy, or no
+# rosbag for the floor_node part: ctest's SKIP_RETURN_CODE). Everything it
+# starts runs under `timeout`, in a process group of its own ended by its id
+# on exit, so a hung node or master cannot outlive the test or hold up CI.
 set -euo pipefail
 node_dir=$1
 reference=$2
 data_dir=$3
+floor_reference=${4:-}
 here=$(cd "$(dirname "$0")" && pwd)
 python=/usr/bin/python3
 
 if ! command -v roscore >/dev/null 2>&1 || ! "$python" -c 'import rospy, rosgraph, sensor_msgs.msg' 2>/dev/null; then
   echo "roscore_test: SKIP: roscore or rospy is not installed" \
        "(apt-get install --no-install-recommends python3-roslaunch python3-rospy python3-sensor-msgs)"
+  exit 77
+fi
+if [ -n "$floor_reference" ] && { ! command -v rosbag >/dev/null 2>&1 || ! "$python" -c 'import rosbag, std_msgs.msg' 2>/dev/null; }; then
+  echo "roscore_test: SKIP: rosbag or std_msgs for Python is not installed" \
+       "(apt-get install --no-install-recommends python3-rosbag python3-std-msgs)"
   exit 77
 fi
 
@@ -69,6 +79,14 @@ if [ "$status" -ne 2 ] || ! grep -q "angle_increment" "$scratch/bad.log"; then
   echo "roscore_test: FAIL: a negative ~angle_increment gave exit status $status:"; cat "$scratch/bad.log"; exit 1
 fi
 echo "roscore_test: a bad parameter is reported at start-up: $(grep -m1 angle_increment "$scratch/bad.log")"
+if [ -n "$floor_reference" ]; then
+  status=0
+  timeout 30 "$node_dir/floor_node" __name:=bad_floor_params _window_s:=500.0 >"$scratch/bad_floor.log" 2>&1 || status=$?
+  if [ "$status" -ne 2 ] || ! grep -q "window_s" "$scratch/bad_floor.log"; then
+    echo "roscore_test: FAIL: floor_node with ~window_s = 500 gave exit status $status:"; cat "$scratch/bad_floor.log"; exit 1
+  fi
+  echo "roscore_test: a bad floor_node parameter is reported at start-up: $(grep -m1 window_s "$scratch/bad_floor.log")"
+fi
 
 start "$scratch/cloud_node.log" "$node_dir/pff_node" cloud_in:=/points scan:=/scan \
   _angle_min:=-3.141592653589793 _angle_max:=3.141592653589793 _angle_increment:=0.006981317007977318 \
@@ -78,19 +96,43 @@ cloud_node=$started
 start "$scratch/depth_node.log" "$node_dir/depth_pff_node" image:=/camera/depth/image_raw scan:=/depth_scan \
   _sensor_height:=0.6 _range_min:=0.45 _range_max:=10.0
 depth_node=$started
+nodes=("$cloud_node" "$depth_node")
+if [ -n "$floor_reference" ]; then
+  start "$scratch/floor_node.log" "$node_dir/floor_node" pressure:=/pressure
+  floor_node=$started
+  nodes+=("$floor_node")
+fi
 
 status=0
 timeout 200 "$python" "$here/publish_and_compare.py" --reference "$reference" --data "$data_dir" \
   ${TRAVKIT_ROS_SWEEP:+--sweep} || status=$?
+if [ -n "$floor_reference" ]; then
+  # The stair racer: 33 climbs by stairs and 33 rides down over ten hours,
+  # played at 2000 times real time (about 19 s).
+  timeout 100 "$python" "$here/floor_bag_and_compare.py" --reference "$floor_reference" \
+    --log "$data_dir/baro/pa/everest_stairs.csv" --bag "$scratch/pressure.bag" --rate 2000 || status=$?
+fi
 
-for node in "$cloud_node" "$depth_node"; do
+for node in "${nodes[@]}"; do
   if ! kill -0 "$node" 2>/dev/null; then
     echo "roscore_test: FAIL: a node exited early"; status=1
   fi
   kill -INT -- "-$node" 2>/dev/null || true
 done
-wait "$cloud_node" "$depth_node" 2>/dev/null || true
+wait "${nodes[@]}" 2>/dev/null || true
 grep -h "processing\|dropped a cloud" "$scratch/cloud_node.log" "$scratch/depth_node.log" || true
+if [ -n "$floor_reference" ]; then
+  grep -h "dropped a pressure sample\|samples used" "$scratch/floor_node.log" || true
+  # The NaN pressure and the stamp 1000 s back in the bag: each logged as
+  # dropped, and the node ran on (checked above, and the events after them
+  # matched the library's).
+  if ! grep -q "dropped a pressure sample: .* is not finite" "$scratch/floor_node.log"; then
+    echo "roscore_test: FAIL: floor_node did not report the NaN pressure"; status=1
+  fi
+  if ! grep -q "dropped a pressure sample: stamp .* is not after the previous one" "$scratch/floor_node.log"; then
+    echo "roscore_test: FAIL: floor_node did not report the stamp going backwards"; status=1
+  fi
+fi
 # The misspelt ~min_heigth is named at start-up (and changes nothing).
 if ! grep -q "min_heigth is not one of this node's" "$scratch/cloud_node.log"; then
   echo "roscore_test: FAIL: the unknown parameter ~min_heigth was not reported"; status=1
@@ -100,6 +142,7 @@ if ! grep -q "dropped a cloud" "$scratch/cloud_node.log"; then
 fi
 if [ "$status" -ne 0 ]; then
   echo "--- cloud node"; cat "$scratch/cloud_node.log"; echo "--- depth node"; cat "$scratch/depth_node.log"
+  if [ -n "$floor_reference" ]; then echo "--- floor node"; tail -n 100 "$scratch/floor_node.log"; fi
   echo "roscore_test: FAILED"
   exit 1
 fi
