@@ -79,7 +79,8 @@ class FloorNode {
     floor_publisher_ = nh.advertise<std_msgs::Int32>("floor", 100, /*latch=*/true);
     height_publisher_ = nh.advertise<std_msgs::Float64>("floor_height", 100, /*latch=*/true);
     event_publisher_ = nh.advertise<std_msgs::String>("floor_events", 100);
-    subscriber_ = nh.subscribe("pressure", static_cast<std::uint32_t>(config.queue_size), &FloorNode::on_pressure, this);
+    subscriber_ =
+        nh.subscribe("pressure", static_cast<std::uint32_t>(config.queue_size), &FloorNode::on_pressure, this);
   }
 
   /// The transition still open when the data stops, reported as tentative
