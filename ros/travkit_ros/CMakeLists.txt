@@ -24,14 +24,14 @@ if(NOT TARGET travkit::travkit)
 endif()
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(TRAVKIT_ROS_ROSCPP REQUIRED IMPORTED_TARGET roscpp sensor_msgs)
+pkg_check_modules(TRAVKIT_ROS_ROSCPP REQUIRED IMPORTED_TARGET roscpp sensor_msgs std_msgs)
 
 if(CATKIN_DEVEL_PREFIX)  # set by catkin_make / catkin build
-  find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs)
-  catkin_package(CATKIN_DEPENDS roscpp sensor_msgs)
+  find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs std_msgs)
+  catkin_package(CATKIN_DEPENDS roscpp sensor_msgs std_msgs)
 endif()
 
-foreach(_node IN ITEMS pff_cloud_to_scan pff_depth_to_scan)
+foreach(_node IN ITEMS pff_node depth_pff_node floor_node)
   add_executable(${_node} src/${_node}.cpp)
   target_link_libraries(${_node} PRIVATE travkit::travkit PkgConfig::TRAVKIT_ROS_ROSCPP)
   if(TARGET travkit_warnings)
@@ -45,20 +45,24 @@ if(CATKIN_DEVEL_PREFIX)
   install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()
 
-# The test against a real roscore (label ros): bags of nothing, messages
-# built from the bundled data, published to the nodes, compared with the
-# library's own result (scan_reference) bit for bit. Skipped (exit 77) when
+# The test against a real roscore (label ros): messages built from the
+# bundled data, published to the nodes (a bag played with rosbag for
+# floor_node), compared with the library's own result (scan_reference,
+# floor_reference) bit for bit. Skipped (exit 77) when
 # roscore or rospy is missing.
 option(TRAVKIT_ROS_BUILD_TESTS "Build and register the nodes' test against a real roscore" ON)
 if(TRAVKIT_ROS_BUILD_TESTS)
   enable_testing()
-  add_executable(travkit_ros_scan_reference test/scan_reference.cpp)
-  target_link_libraries(travkit_ros_scan_reference PRIVATE travkit::travkit)
-  if(TARGET travkit_warnings)
-    target_link_libraries(travkit_ros_scan_reference PRIVATE travkit_warnings)
-  endif()
+  foreach(_reference IN ITEMS scan floor)
+    add_executable(travkit_ros_${_reference}_reference test/${_reference}_reference.cpp)
+    target_link_libraries(travkit_ros_${_reference}_reference PRIVATE travkit::travkit)
+    if(TARGET travkit_warnings)
+      target_link_libraries(travkit_ros_${_reference}_reference PRIVATE travkit_warnings)
+    endif()
+  endforeach()
   add_test(NAME ros_nodes_against_roscore
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/roscore_test.sh $<TARGET_FILE_DIR:pff_cloud_to_scan>
-                   $<TARGET_FILE:travkit_ros_scan_reference> ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/roscore_test.sh $<TARGET_FILE_DIR:pff_node>
+                   $<TARGET_FILE:travkit_ros_scan_reference> ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data
+                   $<TARGET_FILE:travkit_ros_floor_reference>)
   set_tests_properties(ros_nodes_against_roscore PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 240)
 endif()
