@@ -63,7 +63,6 @@ class AngleBins {
                           : static_cast<std::uint32_t>(std::floor(ratio + 1e-4)) + 1;
     inv_increment_f_ = static_cast<float>(1.0 / increment_);
     angle_min_f_ = static_cast<float>(angle_min_);
-    half_fov_f_ = static_cast<float>(half_fov_);
     // Error of u = (angle - angle_min) / R + 1/2 computed in float: the
     // angle's approximation error plus float rounding, in bin units.
     edge_margin_u_ = (2.0f * kFastAtan2MaxError) * inv_increment_f_ + float(count_) * 4e-7f + 1e-6f;
@@ -138,33 +137,17 @@ class AngleBins {
 
   /// The constants of the fast path by value, so a hot loop keeps them in
   /// registers (a member read through `this` is reloaded after every store
-  /// the compiler cannot prove unrelated). `bin(u)` is the bin, or kOutside
-  /// when u needs bin_from_u: near an edge, or outside the field of view.
+  /// the compiler cannot prove unrelated). BlockKernel::bin_lanes uses them.
   struct FastPath {
     float angle_min, inv_increment, margin, fov_low, fov_high, wrap;
     std::int32_t count;
     bool full_circle;
-
-    [[nodiscard]] float position(float fast_angle) const noexcept {
-      return (fast_angle - angle_min) * inv_increment + 0.5f;
-    }
-    [[nodiscard]] std::uint32_t bin(float u) const noexcept {
-      const auto k = static_cast<std::int32_t>(u > 0.0f ? u : 0.0f);
-      const float frac = u - static_cast<float>(k);
-      // Bitwise & on ints: every test is cheap, and short-circuits would be branches.
-      const int in_fov = int(full_circle) | (int(u >= fov_low) & int(u <= fov_high));
-      const bool safe = (int(frac >= margin) & int(frac <= 1.0f - margin) & int(k < count) & int(u <= wrap) & in_fov) != 0;
-      return safe ? static_cast<std::uint32_t>(k) : kOutside;
-    }
   };
   [[nodiscard]] FastPath fast_path() const noexcept {
     return {angle_min_f_, inv_increment_f_, edge_margin_u_, fov_low_u_, fov_high_u_, wrap_u_, std::int32_t(count_),
             full_circle_};
   }
 
-  [[nodiscard]] float angle_min_f() const noexcept { return angle_min_f_; }
-  [[nodiscard]] float inv_increment_f() const noexcept { return inv_increment_f_; }
-  [[nodiscard]] float half_fov_f() const noexcept { return half_fov_f_; }
 
  private:
   static Eigen::Vector2d direction(double angle) { return {std::cos(angle), std::sin(angle)}; }
@@ -223,7 +206,6 @@ class AngleBins {
   double angle_min_ = 0.0;
   float inv_increment_f_ = 0.0f;
   float angle_min_f_ = 0.0f;
-  float half_fov_f_ = 0.0f;
   float edge_margin_u_ = 0.0f;
   float fov_low_u_ = 0.0f;
   float fov_high_u_ = 0.0f;

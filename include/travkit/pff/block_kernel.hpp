@@ -17,6 +17,12 @@
 
 namespace travkit::pff {
 
+template <class P, class = void>
+struct has_float_data : std::false_type {};
+template <class P>
+struct has_float_data<P, std::enable_if_t<std::is_same_v<decltype(std::declval<const P&>().data()), const float*>>>
+    : std::true_type {};
+
 /// Where a point type keeps float x, y, z, if it does: `&p.x` for members
 /// of type float, `data()` for float Eigen vectors and arrays; null for
 /// anything that needs a conversion (double members, point_traits of the
@@ -30,7 +36,7 @@ const float* float_xyz(const P& p, int axis) noexcept {
     } else {
       return nullptr;
     }
-  } else if constexpr (std::is_same_v<decltype(std::declval<const P&>().data()), const float*>) {
+  } else if constexpr (has_float_data<P>::value) {
     return p.data() + axis;
   } else {
     return nullptr;
@@ -59,25 +65,25 @@ struct BlockSetup {
   bool keep_floor;  ///< floor points are stored (holes on) or only counted
 };
 
-/// Stage 1 of PFF over one block of points, read in place through a
-/// StridedFloatReader (an array of points, a PointCloud2 row) or from the
-/// kernel's own padded copy (the last, partial block and clouds of any
-/// other kind). A runtime stride vectorises as element-wise loads, while a
-/// compile-time stride of 12 or 28 bytes would need the shuffles of an
-/// interleaved load, which SSE2 lacks for groups of three. Then the angle
-/// bins of the kept ones. Two loops the compiler vectorises at the baseline ISA (SSE2 on
-/// x86-64, NEON on aarch64) and one scalar loop between them:
+/// PFF's per-point work over one block of points: two loops the compiler
+/// vectorises at the baseline ISA (SSE2 on x86-64, NEON on aarch64; AVX2
+/// where the CPU has it, vector_kernel.hpp) and one scalar loop between:
 ///
-/// 1. classify(): per point the fused sensor-to-scan transform, the range
-///    and band tests, the counts of dropped points, and its kind (PointCode::kObstacle,
-///    kFloor, kHole, or 0 when dropped). Branch-free with a constant trip
-///    count. In indoor frames half the points or more are dropped here, so
-///    nothing costly (no angle) is computed yet.
+/// 1. classify(): stage 1 (Sec. III-A). Per point the fused sensor-to-scan
+///    transform, the range and band tests, the counts, and its kind
+///    (PointCode::kObstacle, kFloor, kHole, or 0 when dropped), branch-free
+///    with a constant trip count. The points are read in place through a
+///    StridedFloatReader (an array of points, a PointCloud2 row) or from the
+///    padded copy in_x, in_y, in_z (a last, partial block, other clouds): a
+///    runtime stride vectorises as element-wise loads, while a compile-time
+///    stride of 12 or 28 bytes would need the shuffles of an interleaved
+///    load, which SSE2 lacks for groups of three. In indoor frames half the
+///    points or more are dropped here, before any angle is computed.
 /// 2. keep(): the indices of the kept points, written without a branch (each
 ///    index is stored, and the count advances only for a kept point).
-/// 3. bin_kept(): the fast angle and bin of the kept points only; where the
-///    angle lies within its error of an edge, bin is -1 and the caller asks
-///    AngleBins::bin_from_u for the exact answer.
+/// 3. bin_kept(): the fast angle and bin of the kept points; where the angle
+///    lies within its error of an edge, or outside the field of view, the
+///    bin is -1 and the caller asks AngleBins::bin_from_u.
 struct BlockKernel {
   static constexpr std::size_t kSize = 256;
 

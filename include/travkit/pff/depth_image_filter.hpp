@@ -91,53 +91,47 @@ class DepthImageFilter {
     horizontal_squared_.resize(n);
     bin_.resize(n);
     // With IMU levelling this runs on every frame whose gravity reading
-    // changed, so it is written for speed: a branch-free pass per block that
-    // vectorises (squared lengths, so no sqrt; the fast angle),
-    // then the bins, where only pixels near a bin edge take the exact rule.
+    // changed, so it is written for speed: the rays of a block rotated in one
+    // vectorised pass (squared lengths, so no sqrt), their fast bins in
+    // another (BlockKernel), and the exact rule only for pixels near an edge.
     // Every bin is the one exact_bin_of would give.
     const AngleBins::FastPath fast = bins_.fast_path();
-    float* position = kernel_->kept_u;
+    BlockKernel& k = *kernel_;
     for (std::size_t first = 0; first < n; first += kBlock) {
       const std::size_t count = std::min(kBlock, n - first);
-      table_block(t.rotation(), first, count, position);
+      rotate_rays(t.rotation(), first, count, k.kept_x, k.kept_y);
+      k.kept_count = count;
+      k.bin_lanes(fast);
       for (std::size_t i = 0; i < count; ++i) {
-        const float u = position[i];
-        std::uint32_t bin = fast.bin(u);
-        if (bin == AngleBins::kOutside) {
-          const Eigen::Vector3f v = ray_in_scan(t.rotation(), first + i);
-          // A non-finite ray (a degenerate focal length) has no direction.
-          bin = std::isfinite(v.x()) && std::isfinite(v.y()) ? bins_.bin_from_u(u, v.x(), v.y()) : AngleBins::kOutside;
-        }
-        bin_[first + i] = bin;
+        const float x = k.kept_x[i], y = k.kept_y[i];
+        // A non-finite ray (a degenerate focal length) has no direction.
+        const bool exact = k.kept_bin[i] < 0 && std::isfinite(x) && std::isfinite(y);
+        bin_[first + i] = exact ? bins_.bin_from_u(k.kept_u[i], x, y)
+                                : k.kept_bin[i] < 0 ? AngleBins::kOutside : std::uint32_t(k.kept_bin[i]);
       }
     }
   }
 
-  [[nodiscard]] Eigen::Vector3f ray_in_scan(const Eigen::Matrix3f& r, std::size_t i) const noexcept {
-    return r * Eigen::Vector3f(rays_.ray_x()[i], rays_.ray_y()[i], 1.0f);
-  }
-
   /// Pixels [first, first + count): the rotated ray's vertical component
-  /// and squared horizontal length into the tables, its angle position into
-  /// `position`.
-  TRAVKIT_PFF_VECTOR_KERNEL(table_block,
-                            (const Eigen::Matrix3f& r, std::size_t first, std::size_t count, float* __restrict position),
-                            (r, first, count, position))
-  TRAVKIT_PFF_ALWAYS_INLINE void table_block_loop(const Eigen::Matrix3f& r, std::size_t first, std::size_t count,
-                                                  float* __restrict position) noexcept {
+  /// and squared horizontal length into the tables, its horizontal
+  /// components into x and y.
+  TRAVKIT_PFF_VECTOR_KERNEL(rotate_rays,
+                            (const Eigen::Matrix3f& r, std::size_t first, std::size_t count, float* __restrict x,
+                             float* __restrict y),
+                            (r, first, count, x, y))
+  TRAVKIT_PFF_ALWAYS_INLINE void rotate_rays_loop(const Eigen::Matrix3f& r, std::size_t first, std::size_t count,
+                                                  float* __restrict x, float* __restrict y) noexcept {
     const float r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2), r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
     const float r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
-    const float angle_min = bins_.angle_min_f(), inv_increment = bins_.inv_increment_f();
     const float* __restrict ray_x = rays_.ray_x() + first;
     const float* __restrict ray_y = rays_.ray_y() + first;
     float* __restrict vertical = vertical_.data() + first;
     float* __restrict horizontal_squared = horizontal_squared_.data() + first;
     for (std::size_t i = 0; i < count; ++i) {
-      const float x = r00 * ray_x[i] + r01 * ray_y[i] + r02;
-      const float y = r10 * ray_x[i] + r11 * ray_y[i] + r12;
+      x[i] = r00 * ray_x[i] + r01 * ray_y[i] + r02;
+      y[i] = r10 * ray_x[i] + r11 * ray_y[i] + r12;
       vertical[i] = r20 * ray_x[i] + r21 * ray_y[i] + r22;
-      horizontal_squared[i] = x * x + y * y;
-      position[i] = (fast_atan2(y, x) - angle_min) * inv_increment + 0.5f;
+      horizontal_squared[i] = x[i] * x[i] + y[i] * y[i];
     }
   }
 

@@ -123,59 +123,52 @@ class Filter {
   }
 
   /// Stage 1 reads the cloud in place where its layout allows: an array of
-  /// points of one type, or a PointCloud2 buffer of native float x, y, z.
-  /// The last, partial block and every other cloud go through a padded copy.
+  /// points with float x, y, z, or a PointCloud2 buffer of native FLOAT32
+  /// (one run when dense, else a run per row). Anything else is converted
+  /// through the kernel's padded copy.
   template <class Cloud>
   void for_each_block(const Cloud& cloud) {
-    BlockKernel& k = *kernel_;
-    constexpr std::size_t kSize = BlockKernel::kSize;
-    const std::size_t n = cloud_size(cloud);
+    StridedFloatReader in{nullptr, 0, 0, 0, 0};
+    std::size_t runs = 1, run_length = cloud_size(cloud), run_step = 0;
     if constexpr (detail::is_contiguous_cloud<Cloud>::value) {
-      StridedFloatReader in = array_reader(cloud_traits<Cloud>::points(cloud));
-      std::size_t first = 0;
-      if (in.first != nullptr) {
-        for (; first + kSize <= n; first += kSize, in.first += kSize * in.step) {
-          k.classify(in, setup_);
-          accumulate_block(first, kSize);
-        }
-      }
-      copy_rest(cloud, first);
+      in = array_reader(cloud_traits<Cloud>::points(cloud));
     } else if constexpr (std::is_same_v<Cloud, PointCloud2View>) {
-      const StridedFloatReader rows = cloud.float_reader();
-      if (rows.first == nullptr) return copy_rest(cloud, 0);  // double or byte-swapped: converted on the copy
-      // A dense buffer is one strided run; padded rows are walked one by one.
-      const bool dense = cloud.row_step() == std::size_t(cloud.point_step()) * cloud.width();
-      const std::size_t runs = dense ? 1 : cloud.height(), run_length = dense ? n : cloud.width();
-      for (std::size_t run = 0; run < runs; ++run) {
-        StridedFloatReader in = rows;
-        in.first += run * cloud.row_step();
-        std::size_t col = 0;
-        for (; col + kSize <= run_length; col += kSize, in.first += kSize * in.step) {
-          k.classify(in, setup_);
-          accumulate_block(run * run_length + col, kSize);
-        }
-        const std::size_t rest = run_length - col;
-        for (std::size_t i = 0; i < rest; ++i) {
-          k.in_x[i] = in.x(i);
-          k.in_y[i] = in.y(i);
-          k.in_z[i] = in.z(i);
-        }
-        if (rest > 0) {
-          k.classify_copy(rest, setup_);
-          accumulate_block(run * run_length + col, rest);
-        }
+      in = cloud.float_reader();
+      run_step = cloud.row_step();
+      if (run_step != std::size_t(cloud.point_step()) * cloud.width()) {
+        runs = cloud.height();
+        run_length = cloud.width();
       }
-    } else {
-      copy_rest(cloud, 0);
     }
+    if (in.first == nullptr) return copy_all(cloud);
+    for (std::size_t run = 0; run < runs; ++run, in.first += run_step) read_run(in, run * run_length, run_length);
   }
 
-  /// Points [from, n) through the padded copy, a block at a time.
-  template <class Cloud>
-  void copy_rest(const Cloud& cloud, std::size_t from) {
+  /// `count` points read through `in`, the first of them input point `first`.
+  void read_run(StridedFloatReader in, std::size_t first, std::size_t count) {
     BlockKernel& k = *kernel_;
-    std::size_t filled = 0, first = from;
-    const auto copy = [&](std::size_t, float x, float y, float z) {
+    constexpr std::size_t kSize = BlockKernel::kSize;
+    std::size_t done = 0;
+    for (; done + kSize <= count; done += kSize, in.first += kSize * in.step) {
+      k.classify(in, setup_);
+      accumulate_block(first + done, kSize);
+    }
+    const std::size_t rest = count - done;
+    if (rest == 0) return;
+    for (std::size_t i = 0; i < rest; ++i) {
+      k.in_x[i] = in.x(i);
+      k.in_y[i] = in.y(i);
+      k.in_z[i] = in.z(i);
+    }
+    k.classify_copy(rest, setup_);
+    accumulate_block(first + done, rest);
+  }
+
+  template <class Cloud>
+  void copy_all(const Cloud& cloud) {
+    BlockKernel& k = *kernel_;
+    std::size_t filled = 0, first = 0;
+    for_each_point(cloud, [&](std::size_t, float x, float y, float z) {
       k.in_x[filled] = x;
       k.in_y[filled] = y;
       k.in_z[filled] = z;
@@ -185,13 +178,7 @@ class Filter {
         first += filled;
         filled = 0;
       }
-    };
-    if constexpr (detail::is_contiguous_cloud<Cloud>::value) {
-      const auto* points = cloud_traits<Cloud>::points(cloud);
-      for (std::size_t i = from; i < cloud_size(cloud); ++i) copy(i, point_x(points[i]), point_y(points[i]), point_z(points[i]));
-    } else {
-      for_each_point(cloud, copy);
-    }
+    });
     if (filled > 0) {
       k.classify_copy(filled, setup_);
       accumulate_block(first, filled);
