@@ -9,3 +9,4 @@
 #include "travkit/core/pointcloud2_view.hpp"
 #include "travkit/core/pose.hpp"
 #include "travkit/core/seeded_random.hpp"
+#include "travkit/core/strided_reader.hpp"

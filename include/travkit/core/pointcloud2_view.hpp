@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "travkit/core/cloud_traits.hpp"
+#include "travkit/core/strided_reader.hpp"
 #include "travkit/core/error.hpp"
 
 namespace travkit {
@@ -89,22 +90,6 @@ class FieldAccessor {
   std::uint32_t offset_ = 0;
   std::uint8_t datatype_ = static_cast<std::uint8_t>(PointFieldType::kFloat32);
   bool swap_ = false;
-};
-
-/// FLOAT32 x, y, z at fixed offsets in records `step` bytes apart, in the
-/// host's byte order: how hot loops walk a buffer in place.
-struct StridedFloatReader {
-  const std::uint8_t* first;  ///< the first record
-  std::size_t step;           ///< bytes from one record to the next
-  std::uint32_t x_offset, y_offset, z_offset;
-  static float load(const std::uint8_t* bytes) noexcept {
-    float v;
-    std::memcpy(&v, bytes, sizeof v);  // unaligned and alias-safe; one load
-    return v;
-  }
-  float x(std::size_t i) const noexcept { return load(first + i * step + x_offset); }
-  float y(std::size_t i) const noexcept { return load(first + i * step + y_offset); }
-  float z(std::size_t i) const noexcept { return load(first + i * step + z_offset); }
 };
 
 /// A read-only view of x, y, z in a byte buffer laid out as ROS

@@ -4,11 +4,9 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <type_traits>
-#include <utility>
 
 #include "travkit/core/point_traits.hpp"
-#include "travkit/core/pointcloud2_view.hpp"
+#include "travkit/core/strided_reader.hpp"
 #include "travkit/pff/angle_bins.hpp"
 #include "travkit/pff/fast_atan2.hpp"
 #include "travkit/pff/frame_stats.hpp"
@@ -16,46 +14,6 @@
 #include "travkit/pff/vector_kernel.hpp"
 
 namespace travkit::pff {
-
-template <class P, class = void>
-struct has_float_data : std::false_type {};
-template <class P>
-struct has_float_data<P, std::enable_if_t<std::is_same_v<decltype(std::declval<const P&>().data()), const float*>>>
-    : std::true_type {};
-
-/// Where a point type keeps float x, y, z, if it does: `&p.x` for members
-/// of type float, `data()` for float Eigen vectors and arrays; null for
-/// anything that needs a conversion (double members, point_traits of the
-/// user's own).
-template <class P>
-const float* float_xyz(const P& p, int axis) noexcept {
-  if constexpr (travkit::detail::has_xyz_members<P>::value) {
-    if constexpr (std::is_same_v<decltype(p.x), float> && std::is_same_v<decltype(p.y), float> &&
-                  std::is_same_v<decltype(p.z), float>) {
-      return axis == 0 ? &p.x : axis == 1 ? &p.y : &p.z;
-    } else {
-      return nullptr;
-    }
-  } else if constexpr (has_float_data<P>::value) {
-    return p.data() + axis;
-  } else {
-    return nullptr;
-  }
-}
-
-/// An array of points read in place: records sizeof(P) apart, at the
-/// offsets of x, y and z. Null `first` when P's coordinates are not floats.
-template <class P>
-StridedFloatReader array_reader(const P* points) noexcept {
-  if (points == nullptr) return {nullptr, sizeof(P), 0, 0, 0};
-  const auto* base = reinterpret_cast<const std::uint8_t*>(points);
-  const float* x = float_xyz(*points, 0);
-  if (x == nullptr) return {nullptr, sizeof(P), 0, 0, 0};
-  const auto offset = [&](int axis) {
-    return static_cast<std::uint32_t>(reinterpret_cast<const std::uint8_t*>(float_xyz(*points, axis)) - base);
-  };
-  return {base, sizeof(P), offset(0), offset(1), offset(2)};
-}
 
 /// The frame's constants for stage 1.
 struct BlockSetup {
