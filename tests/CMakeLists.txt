@@ -49,6 +49,12 @@ target_link_libraries(travkit_tests PRIVATE travkit::travkit travkit::sim travki
 # examples/: the papers' experiments (examples/experiments/) under test.
 target_include_directories(travkit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/examples)
 target_compile_definitions(travkit_tests PRIVATE TRAVKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The ROS 2 example (examples/ros2/) includes ROS 2's message headers by
+# their real names; tests/ros/ros2_include/ supplies them over the ROS
+# 2-shaped structs for that one file, and the test compares docs/ros.md.
+set_source_files_properties(ros/test_ros2_example.cpp PROPERTIES
+  INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/ros/ros2_include
+  COMPILE_DEFINITIONS TRAVKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(travkit_tests)
 # PFF's vector loops run their AVX2 build on a CPU that has it
 # (pff/vector_kernel.hpp); the PFF tests again on the baseline build, so
