@@ -16,5 +16,6 @@
     <param name="sensor_height" value="$(arg sensor_height)"/>  <!-- [m] camera above the floor -->
     <param name="sensor_pitch" value="0.0"/>          <!-- [rad], > 0 looks down -->
     <param name="output_frame_id" value="camera_depth_frame"/>
+    <param name="diagnostics_period" value="1.0"/>    <!-- [s] between ~stats messages, 0 every frame -->
   </node>
 </launch>

@@ -21,5 +21,6 @@
     <param name="detect_stairs" value="true"/>
     <param name="auto_floor" value="false"/>
     <param name="output_frame_id" value="base_scan"/>
+    <param name="diagnostics_period" value="1.0"/>    <!-- [s] between ~stats messages, 0 every frame -->
   </node>
 </launch>

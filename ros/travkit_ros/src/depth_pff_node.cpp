@@ -16,6 +16,7 @@
 #include <sensor_msgs/LaserScan.h>
 
 #include "node_params.hpp"
+#include "stats_topic.hpp"
 #include "travkit/ros/depth_to_scan.hpp"
 #include "travkit/ros/laser_scan.hpp"
 
@@ -26,6 +27,7 @@ struct Config {
   std::string output_frame_id = "camera_depth_frame";
   int queue_size = 2;
   double report_period_s = 0.0;
+  double diagnostics_period_s = 1.0;  ///< [s] wall time between ~stats messages; 0 = every frame
 };
 
 Config read_config(travkit_ros::Parameters& p) {
@@ -49,12 +51,14 @@ Config read_config(travkit_ros::Parameters& p) {
   c.queue_size = p.get<int>("queue_size", c.queue_size);
   if (c.queue_size < 1) throw travkit_ros::ParameterError("parameter ~queue_size must be >= 1");
   c.report_period_s = p.get<double>("report_period", c.report_period_s);
+  c.diagnostics_period_s = travkit_ros::read_diagnostics_period(p);
   return c;
 }
 
 class DepthToScanNode {
  public:
-  DepthToScanNode(::ros::NodeHandle& nh, const Config& config) : config_(config), converter_(config.scan) {
+  DepthToScanNode(::ros::NodeHandle& nh, ::ros::NodeHandle& private_nh, const Config& config)
+      : config_(config), converter_(config.scan), stats_(private_nh, config.diagnostics_period_s) {
     publisher_ = nh.advertise<sensor_msgs::LaserScan>("scan", 10);
     const std::string image_topic = nh.resolveName("image");
     const std::string info_topic = ::ros::names::parentNamespace(image_topic) + "/camera_info";
@@ -81,6 +85,7 @@ class DepthToScanNode {
       const travkit::LaserScan& scan = converter_.process(*message, *info_, stamp);
       travkit::ros::to_scan_message(scan, config_.output_frame_id, out_);
       publisher_.publish(out_);
+      stats_.offer(message->header.stamp, converter_.stats());
     } catch (const travkit::Error& e) {
       ++timing_.dropped;
       ROS_ERROR_THROTTLE(1.0, "depth_pff_node: dropped an image: %s", e.what());
@@ -97,6 +102,7 @@ class DepthToScanNode {
   Config config_;
   travkit::ros::DepthToScan converter_;
   sensor_msgs::CameraInfo::ConstPtr info_;
+  travkit_ros::StatsTopic stats_;
   sensor_msgs::LaserScan out_;
   travkit_ros::Timing timing_;
   ::ros::Publisher publisher_;
@@ -117,7 +123,7 @@ int main(int argc, char** argv) {
     for (const std::string& name : parameters.unknown()) {
       ROS_WARN("depth_pff_node: parameter ~%s is not one of this node's (a typo?); ignored", name.c_str());
     }
-    node.emplace(nh, config);
+    node.emplace(nh, private_nh, config);
   } catch (const std::exception& e) {
     ROS_FATAL("depth_pff_node: %s", e.what());
     std::fprintf(stderr, "depth_pff_node: %s\n", e.what());

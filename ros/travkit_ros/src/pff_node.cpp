@@ -12,6 +12,7 @@
 #include <sensor_msgs/PointCloud2.h>
 
 #include "node_params.hpp"
+#include "stats_topic.hpp"
 #include "travkit/ros/cloud_to_scan.hpp"
 #include "travkit/ros/floors.hpp"
 #include "travkit/ros/laser_scan.hpp"
@@ -26,6 +27,7 @@ struct Config {
   double imu_max_age_s = 0.5;
   int queue_size = 2;
   double report_period_s = 0.0;
+  double diagnostics_period_s = 1.0;  ///< [s] wall time between ~stats messages; 0 = every frame
 };
 
 Config read_config(travkit_ros::Parameters& p) {
@@ -60,13 +62,14 @@ Config read_config(travkit_ros::Parameters& p) {
   c.queue_size = p.get<int>("queue_size", c.queue_size);
   if (c.queue_size < 1) throw travkit_ros::ParameterError("parameter ~queue_size must be >= 1");
   c.report_period_s = p.get<double>("report_period", c.report_period_s);
+  c.diagnostics_period_s = travkit_ros::read_diagnostics_period(p);
   return c;
 }
 
 class CloudToScanNode {
  public:
-  CloudToScanNode(::ros::NodeHandle& nh, const Config& config)
-      : config_(config), converter_(config.scan) {
+  CloudToScanNode(::ros::NodeHandle& nh, ::ros::NodeHandle& private_nh, const Config& config)
+      : config_(config), converter_(config.scan), stats_(private_nh, config.diagnostics_period_s) {
     publisher_ = nh.advertise<sensor_msgs::LaserScan>("scan", 10);
     subscriber_ = nh.subscribe("cloud_in", static_cast<std::uint32_t>(config.queue_size), &CloudToScanNode::on_cloud, this);
     if (config.use_imu) imu_subscriber_ = nh.subscribe("imu", 50, &CloudToScanNode::on_imu, this);
@@ -88,6 +91,7 @@ class CloudToScanNode {
       travkit::ros::to_scan_message(scan, config_.output_frame_id.empty() ? message->header.frame_id : config_.output_frame_id,
                                     out_);
       publisher_.publish(out_);
+      stats_.offer(message->header.stamp, converter_.stats());
     } catch (const travkit::Error& e) {
       // A malformed cloud is the producer's bug: say so and keep running.
       ++timing_.dropped;
@@ -109,6 +113,7 @@ class CloudToScanNode {
   Config config_;
   travkit::ros::CloudToScan converter_;
   std::optional<travkit::ros::ImuSample> imu_;
+  travkit_ros::StatsTopic stats_;
   sensor_msgs::LaserScan out_;
   travkit_ros::Timing timing_;
   ::ros::Publisher publisher_;
@@ -129,7 +134,7 @@ int main(int argc, char** argv) {
     for (const std::string& name : parameters.unknown()) {
       ROS_WARN("pff_node: parameter ~%s is not one of this node's (a typo?); ignored", name.c_str());
     }
-    node.emplace(nh, config);  // CloudToScan validates: travkit::Error names the parameter
+    node.emplace(nh, private_nh, config);  // CloudToScan validates: travkit::Error names the parameter
   } catch (const std::exception& e) {
     ROS_FATAL("pff_node: %s", e.what());
     std::fprintf(stderr, "pff_node: %s\n", e.what());

@@ -2,7 +2,7 @@
 """Publishes the bundled frames to pff_node and depth_pff_node
 through a running roscore and checks every scan they publish against the
 library's own result for the same frame (travkit_ros_scan_reference), float
-for float. Run by roscore_test.sh, which starts the master and the nodes.
+for float, and every ~stats line against the library's FrameStats. Run by roscore_test.sh, which starts the master and the nodes.
 
 Exit status: 0 when every check passed, 1 otherwise (each failure printed)."""
 import argparse
@@ -15,6 +15,7 @@ import time
 
 import rospy
 from sensor_msgs.msg import CameraInfo, Image, LaserScan, PointCloud2, PointField
+from std_msgs.msg import String
 
 PCD_TYPES = {("F", 4): PointField.FLOAT32, ("F", 8): PointField.FLOAT64, ("U", 1): PointField.UINT8,
              ("I", 1): PointField.INT8, ("U", 2): PointField.UINT16, ("I", 2): PointField.INT16,
@@ -75,8 +76,73 @@ def read_pgm(path):
 
 
 def reference(command):
+    """The reference program's ranges and its `stats` line as a dict."""
     text = subprocess.run(command, check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout
-    return [float(v) for v in text.split()]
+    ranges, stats = [], None
+    for line in text.splitlines():
+        if line.startswith("stats "):
+            stats = parse_stats(line[len("stats "):])
+        else:
+            ranges.append(float(line))
+    if stats is None:
+        raise RuntimeError("%s printed no stats line" % command[0])
+    return ranges, stats
+
+
+def parse_stats(line):
+    """`key=value key=value ...` (a node's ~stats message) as a dict of ints,
+    except the stamp, kept as text."""
+    fields = dict(pair.split("=", 1) for pair in line.split())
+    return {k: (v if k == "stamp" else int(v)) for k, v in fields.items()}
+
+
+class StatsCollector:
+    """The ~stats lines of one node, parsed."""
+
+    def __init__(self, topic):
+        self.lock = threading.Lock()
+        self.lines = []
+        self.subscriber = rospy.Subscriber(topic, String, self.on_stats, queue_size=100)
+
+    def on_stats(self, msg):
+        with self.lock:
+            self.lines.append(parse_stats(msg.data))
+
+    def received(self):
+        with self.lock:
+            return list(self.lines)
+
+
+def wait_stats_connected(collector, timeout_s=20.0):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if collector.subscriber.get_num_connections() > 0:
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def check_stats(name, collector, expected, failures, count_range, timeout_s=10.0):
+    """Between count_range[0] and count_range[1] stats messages arrived (the
+    node's ~diagnostics_period), and each equals the library's numbers for
+    the frame (every frame published is the same one)."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline and len(collector.received()) < count_range[0]:
+        time.sleep(0.05)
+    time.sleep(0.3)  # any late extra message, for the upper bound
+    lines = collector.received()
+    if not count_range[0] <= len(lines) <= count_range[1]:
+        failures.append("%s: %d messages on its stats topic, expected %d to %d"
+                        % (name, len(lines), count_range[0], count_range[1]))
+        if not lines:
+            return
+    for line in lines:
+        got = {k: v for k, v in line.items() if k != "stamp"}
+        if got != expected:
+            failures.append("%s stats at %s: %r, expected %r" % (name, line.get("stamp"), got, expected))
+            return
+    print("%s: %d stats messages, each equal to the library's (%s)"
+          % (name, len(lines), " ".join("%s=%d" % kv for kv in sorted(expected.items()))))
 
 
 def as_float32(values):
@@ -166,11 +232,13 @@ def main():
 
     # --- PointCloud2 -> pff_node, the VLP-16 frame.
     cloud = read_pcd(args.data + "/vlp16_indoor_room.pcd")
-    expected = reference([args.reference, "cloud", args.data + "/vlp16_indoor_room.pcd", "0.40", "0.05", "0.40",
-                          repr(math.pi), repr(math.radians(0.4)), "0.05", "30"])
+    expected, expected_stats = reference([args.reference, "cloud", args.data + "/vlp16_indoor_room.pcd",
+                                          "0.40", "0.05", "0.40",
+                                          repr(math.pi), repr(math.radians(0.4)), "0.05", "30"])
     cloud_pub = rospy.Publisher("/points", PointCloud2, queue_size=10)
     scans = Collector("/scan")
-    if not wait_connected(cloud_pub, scans):
+    cloud_stats = StatsCollector("/pff_node/stats")
+    if not wait_connected(cloud_pub, scans) or not wait_stats_connected(cloud_stats):
         print("FAIL: pff_node did not connect to /points and /scan within 20 s")
         return 1
     stamps, sent = [], {}
@@ -207,6 +275,9 @@ def main():
               "median %.2f ms, max %.2f ms" % (len(latencies), len(expected), hits, latencies[len(latencies) // 2],
                                               latencies[-1]))
 
+    # pff_node runs with ~diagnostics_period 0: one stats message a frame.
+    check_stats("cloud", cloud_stats, expected_stats, failures, (len(stamps), len(stamps)))
+
     # --- A malformed cloud is dropped with an error; the next one still gets its scan.
     broken = read_pcd(args.data + "/vlp16_indoor_room.pcd")
     broken.data = broken.data[:-1]
@@ -231,12 +302,15 @@ def main():
     image.data = b"".join(rows)
     info = CameraInfo(height=height, width=width, distortion_model="plumb_bob")
     info.K = [525.0, 0.0, 320.0, 0.0, 525.0, 240.0, 0.0, 0.0, 1.0]
-    expected_depth = reference([args.reference, "depth", args.data + "/kinect_grabber_depth_mm.pgm", "525", "525",
-                                "320", "240", "0.6", "0.45", "10"])
+    expected_depth, expected_depth_stats = reference([args.reference, "depth",
+                                                      args.data + "/kinect_grabber_depth_mm.pgm", "525", "525",
+                                                      "320", "240", "0.6", "0.45", "10"])
     image_pub = rospy.Publisher("/camera/depth/image_raw", Image, queue_size=10)
     info_pub = rospy.Publisher("/camera/depth/camera_info", CameraInfo, queue_size=10)
     depth_scans = Collector("/depth_scan")
-    if not wait_connected(image_pub, depth_scans) or not wait_connected(info_pub, depth_scans):
+    depth_stats = StatsCollector("/depth_pff_node/stats")
+    if (not wait_connected(image_pub, depth_scans) or not wait_connected(info_pub, depth_scans)
+            or not wait_stats_connected(depth_stats)):
         print("FAIL: depth_pff_node did not connect within 20 s")
         return 1
     depth_stamps, depth_sent = [], {}
@@ -273,6 +347,10 @@ def main():
         print("depth: %d scans identical to the library's (%d beams, %d hits); latency publish -> scan received: "
               "median %.2f ms, max %.2f ms" % (len(depth_latencies), len(expected_depth), depth_hits,
                                               depth_latencies[len(depth_latencies) // 2], depth_latencies[-1]))
+
+    # depth_pff_node keeps the default 1 s: the images came within about
+    # 0.7 s, so one message, two if a scheduling delay stretched that.
+    check_stats("depth", depth_stats, expected_depth_stats, failures, (1, 2))
 
     if args.sweep:
         sweep("cloud", cloud_pub, cloud, scans, 4000)

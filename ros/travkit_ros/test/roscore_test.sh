@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The nodes against a real roscore on a loopback port picked for this run:
 # parameter errors reported at start-up, then the bundled VLP-16 frame and
-# Kinect depth frame published through the master, every scan compared with
-# the library's own (publish_and_compare.py); then a bag of the stair racer's
+# Kinect depth frame published through the master, every scan and every
+# ~stats message compared with the library's own (publish_and_compare.py); then a bag of the stair racer's
 # barometer log played into floor_node, its floor events compared with the
 # library's (floor_bag_and_compare.py).
 #
@@ -79,6 +79,13 @@ if [ "$status" -ne 2 ] || ! grep -q "angle_increment" "$scratch/bad.log"; then
   echo "roscore_test: FAIL: a negative ~angle_increment gave exit status $status:"; cat "$scratch/bad.log"; exit 1
 fi
 echo "roscore_test: a bad parameter is reported at start-up: $(grep -m1 angle_increment "$scratch/bad.log")"
+status=0
+timeout 30 "$node_dir/depth_pff_node" __name:=bad_period _diagnostics_period:=-1.0 >"$scratch/bad_period.log" 2>&1 ||
+  status=$?
+if [ "$status" -ne 2 ] || ! grep -q "diagnostics_period" "$scratch/bad_period.log"; then
+  echo "roscore_test: FAIL: a negative ~diagnostics_period gave exit status $status:"; cat "$scratch/bad_period.log"
+  exit 1
+fi
 if [ -n "$floor_reference" ]; then
   status=0
   timeout 30 "$node_dir/floor_node" __name:=bad_floor_params _window_s:=500.0 >"$scratch/bad_floor.log" 2>&1 || status=$?
@@ -91,7 +98,7 @@ fi
 start "$scratch/cloud_node.log" "$node_dir/pff_node" cloud_in:=/points scan:=/scan \
   _angle_min:=-3.141592653589793 _angle_max:=3.141592653589793 _angle_increment:=0.006981317007977318 \
   _min_height:=0.05 _max_height:=0.40 _range_min:=0.05 _range_max:=30.0 _sensor_height:=0.40 \
-  _output_frame_id:=base_scan _min_heigth:=0.5
+  _output_frame_id:=base_scan _diagnostics_period:=0.0 _min_heigth:=0.5
 cloud_node=$started
 start "$scratch/depth_node.log" "$node_dir/depth_pff_node" image:=/camera/depth/image_raw scan:=/depth_scan \
   _sensor_height:=0.6 _range_min:=0.45 _range_max:=10.0

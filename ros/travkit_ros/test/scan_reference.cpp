@@ -6,10 +6,12 @@
 //   travkit_ros_scan_reference depth FILE.pgm FX FY CX CY SENSOR_HEIGHT RANGE_MIN RANGE_MAX
 //
 // prints one range per line (%.9g, so float32 values survive the text
-// exactly; inf and nan spelled out). The cloud case builds pff::PffParams
+// exactly; inf and nan spelled out), then one line `stats KEY=N ...` with the
+// frame's pff::FrameStats under the keys the nodes use on ~stats. The cloud case builds pff::PffParams
 // by hand (field of view 2 * HALF_FOV_RAD centred on +x), not through
 // travkit::ros::CloudToScan, so the node's parameter mapping is checked too.
 #include <algorithm>
+#include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +40,14 @@ void print(const std::vector<float>& ranges) {
   }
 }
 
+void print_stats(const travkit::pff::FrameStats& s) {
+  std::printf("stats input_points=%" PRIu64 " dropped_invalid=%" PRIu64 " dropped_range=%" PRIu64
+              " dropped_height=%" PRIu64 " dropped_fov=%" PRIu64 " floor_points=%" PRIu64 " obstacle_points=%" PRIu64
+              " hole_points=%" PRIu64 " hole_bins=%" PRIu32 " wall_bins=%" PRIu32 " filled_bins=%" PRIu32 "\n",
+              s.input_points, s.dropped_invalid, s.dropped_range, s.dropped_height, s.dropped_fov, s.floor_points,
+              s.obstacle_points, s.hole_points, s.hole_bins, s.wall_bins, s.filled_bins);
+}
+
 double number(const char* text) {
   char* end = nullptr;
   const double value = std::strtod(text, &end);
@@ -57,6 +67,7 @@ int cloud(char** a) {
   p.range_max_m = float(number(a[7]));
   travkit::pff::Filter filter(p);
   print(filter.process(pcd.view(), 0.0).ranges);
+  print_stats(filter.stats());
   return 0;
 }
 
@@ -77,6 +88,7 @@ int depth(char** a) {
   k.range_max_m = float(params.depth_max);
   travkit::pff::DepthImageFilter filter(params.filter_params(k), k);
   print(filter.process(image.pixels.data(), image.width, image.height, 0.0).ranges);
+  print_stats(filter.stats());
   return 0;
 }
 
