@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -142,6 +143,16 @@ struct BlockKernel {
       n += kind[i] != 0 ? 1 : 0;
     }
     kept_count = n;
+  }
+
+  /// 0, 1, 2, ...: the order that visits every point of a block.
+  static const std::int32_t* every_index() noexcept {
+    static constexpr auto kEvery = [] {
+      std::array<std::int32_t, kSize> order{};
+      for (std::size_t i = 0; i < kSize; ++i) order[i] = static_cast<std::int32_t>(i);
+      return order;
+    }();
+    return kEvery.data();
   }
 
   /// The fast bins of the kept points.

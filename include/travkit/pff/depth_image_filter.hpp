@@ -237,9 +237,12 @@ class DepthImageFilter {
     }
     classify(vertical, horizontal_squared, bin, k);
     counts_[std::size_t(PointCode::kInvalid)] -= kBlock - count;
-    k.keep(count);
-    for (std::size_t j = 0; j < k.kept_count; ++j) k.kept_bin[j] = static_cast<std::int32_t>(bin[k.slot[j]]);
-    accumulator_.add_kept(k.kept_count, k.slot, k.kept_bin, k.kind, k.d2, k.z, static_cast<std::uint32_t>(first));
+    // A depth image's kinds come in long runs (rows of floor, of wall, of no
+    // return), so every pixel is visited and the skip of a dropped one (bin
+    // -1) is a branch the CPU predicts: cheaper here than gathering the kept.
+    for (std::size_t i = 0; i < kBlock; ++i) k.kept_bin[i] = k.kind[i] != 0 ? static_cast<std::int32_t>(bin[i]) : -1;
+    accumulator_.add_kept(count, BlockKernel::every_index(), k.kept_bin, k.kind, k.d2, k.z,
+                          static_cast<std::uint32_t>(first));
   }
 
   PffParams params_;
