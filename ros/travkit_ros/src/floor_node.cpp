@@ -161,18 +161,8 @@ int main(int argc, char** argv) {
   ::ros::NodeHandle nh;
   ::ros::NodeHandle private_nh("~");
   std::optional<FloorNode> node;
-  try {
-    travkit_ros::Parameters parameters(private_nh);
-    const Config config = read_config(parameters);
-    for (const std::string& name : parameters.unknown()) {
-      ROS_WARN("floor_node: parameter ~%s is not one of this node's (a typo?); ignored", name.c_str());
-    }
-    node.emplace(nh, config);
-  } catch (const std::exception& e) {
-    ROS_FATAL("floor_node: %s", e.what());
-    std::fprintf(stderr, "floor_node: %s\n", e.what());
-    return 2;
-  }
+  const auto build = [&](const Config& config) { node.emplace(nh, config); };
+  if (!travkit_ros::start_node("floor_node", private_nh, read_config, build)) return 2;
   ::ros::spin();
   node->finish();
   return 0;

@@ -114,4 +114,26 @@ struct Timing {
   [[nodiscard]] double mean_ms() const { return frames == 0 ? 0.0 : total_ms / double(frames); }
 };
 
+/// The start-up every node shares: its private parameters read into a
+/// config by `read(parameters)`, a warning for each private parameter that
+/// nothing read (a typo), then the node built by `build(config)`, whose
+/// constructor validates it. A parameter the node cannot use is reported on
+/// the log and stderr, and false is returned: main() then exits with 2.
+template <class Read, class Build>
+bool start_node(const char* name, const ::ros::NodeHandle& private_nh, Read&& read, Build&& build) {
+  try {
+    Parameters parameters(private_nh);
+    const auto config = read(parameters);
+    for (const std::string& unknown : parameters.unknown()) {
+      ROS_WARN("%s: parameter ~%s is not one of this node's (a typo?); ignored", name, unknown.c_str());
+    }
+    build(config);
+    return true;
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: %s", name, e.what());
+    std::fprintf(stderr, "%s: %s\n", name, e.what());
+    return false;
+  }
+}
+
 }  // namespace travkit_ros

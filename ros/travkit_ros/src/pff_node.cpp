@@ -128,18 +128,8 @@ int main(int argc, char** argv) {
   ::ros::NodeHandle nh;
   ::ros::NodeHandle private_nh("~");
   std::optional<CloudToScanNode> node;
-  try {
-    travkit_ros::Parameters parameters(private_nh);
-    const Config config = read_config(parameters);
-    for (const std::string& name : parameters.unknown()) {
-      ROS_WARN("pff_node: parameter ~%s is not one of this node's (a typo?); ignored", name.c_str());
-    }
-    node.emplace(nh, private_nh, config);  // CloudToScan validates: travkit::Error names the parameter
-  } catch (const std::exception& e) {
-    ROS_FATAL("pff_node: %s", e.what());
-    std::fprintf(stderr, "pff_node: %s\n", e.what());
-    return 2;
-  }
+  const auto build = [&](const Config& config) { node.emplace(nh, private_nh, config); };
+  if (!travkit_ros::start_node("pff_node", private_nh, read_config, build)) return 2;
   ::ros::spin();
   const travkit_ros::Timing& t = node->timing();
   std::printf("pff_node: %llu clouds, %llu dropped, processing %.3f ms mean, %.3f ms max\n",
