@@ -1,0 +1,60 @@
+#pragma once
+// Exploration of a building floor by floor: the frontier detector run on
+// one floor's grid of a mapping::FloorMapSet, and that floor's known ways
+// to other floors, so a planner can tell "this floor is done, go upstairs".
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "travkit/exploration/classified_grid.hpp"
+#include "travkit/exploration/classify.hpp"
+#include "travkit/exploration/frontier_detector.hpp"
+#include "travkit/mapping/floor_map_set.hpp"
+
+namespace travkit::exploration {
+
+/// What is left to explore on one floor.
+struct FloorFrontiers {
+  int floor = 0;
+  bool frontiers_remain = false;  ///< the detector kept at least one frontier region
+  FrontierSet frontiers;          ///< the detector's result on this floor's grid
+  std::vector<mapping::FloorLinkEnd> link_ends;  ///< the floor's ends of links, its ways to other floors
+};
+
+/// Runs `detector` (full detection: floors differ, so nothing carries over
+/// from its previous call) on floor `floor`'s grid, classified by the
+/// grid's own thresholds; nullopt when the set has no such floor. A floor
+/// known only as a transition's start (fed mid-stream) has an empty grid
+/// and so no frontier: nothing was seen there yet, not "done".
+[[nodiscard]] inline std::optional<FloorFrontiers> floor_frontiers(const mapping::FloorMapSet& set, int floor,
+                                                                   FrontierDetector& detector) {
+  const mapping::FloorMap* map = set.find_floor(floor);
+  if (!map) return std::nullopt;
+  ClassifiedGrid classified;
+  classify(map->grid, classified);
+  FloorFrontiers out;
+  out.floor = floor;
+  out.frontiers = detector.detect(classified);
+  out.frontiers_remain = !out.frontiers.empty();
+  out.link_ends = set.link_ends(floor);
+  return out;
+}
+
+/// floor_frontiers of the current floor; nullopt between floors or while
+/// no floor is known.
+[[nodiscard]] inline std::optional<FloorFrontiers> current_floor_frontiers(const mapping::FloorMapSet& set,
+                                                                           FrontierDetector& detector) {
+  const std::optional<int> floor = set.current_floor();
+  if (!floor) return std::nullopt;
+  return floor_frontiers(set, *floor, detector);
+}
+
+/// floor_frontiers of every floor of the set, in floor id order.
+[[nodiscard]] inline std::vector<FloorFrontiers> all_floor_frontiers(const mapping::FloorMapSet& set,
+                                                                     FrontierDetector& detector) {
+  std::vector<FloorFrontiers> out;
+  for (const auto& entry : set.floors()) out.push_back(*floor_frontiers(set, entry.first, detector));
+  return out;
+}
+
+}  // namespace travkit::exploration
