@@ -88,3 +88,29 @@ TEST_CASE("floor frontiers: per floor, whether frontiers remain and the ways to 
   CHECK_FALSE(all[0].frontiers_remain);
   CHECK(all[1].frontiers_remain);
 }
+
+TEST_CASE("floor frontiers: each floor's valid area decides whether it is explored", "[exploration][floor_frontiers]") {
+  FloorMapSet set(params());
+  set.add_floor(0, 0.0, closed_room());
+  set.add_floor(1, 3.0, patch());  // frontiers around x, y in [1.5, 2.5] m
+  FrontierDetector detector;
+  travkit::exploration::FloorValidAreas areas;
+  areas.emplace(1, travkit::exploration::ValidArea::rectangle(3.0, 3.9, 3.0, 3.9));  // away from the patch
+
+  const auto outside = travkit::exploration::floor_frontiers(set, 1, detector, areas);
+  REQUIRE(outside);
+  CHECK_FALSE(outside->frontiers_remain);  // none inside floor 1's polygon: explored
+  CHECK_FALSE(detector.valid_area());      // the detector's own (none) is back
+
+  areas.erase(1);
+  areas.emplace(1, travkit::exploration::ValidArea::rectangle(1.0, 3.0, 1.0, 3.0));  // around the patch
+  const auto inside = travkit::exploration::floor_frontiers(set, 1, detector, areas);
+  REQUIRE(inside);
+  CHECK(inside->frontiers_remain);
+
+  // Floor 0 has no area of its own: searched whole, and still done.
+  const auto all = travkit::exploration::all_floor_frontiers(set, detector, areas);
+  REQUIRE(all.size() == 2);
+  CHECK_FALSE(all[0].frontiers_remain);
+  CHECK(all[1].frontiers_remain);
+}

@@ -3,12 +3,14 @@
 // one floor's grid of a mapping::FloorMapSet, and that floor's known ways
 // to other floors, so a planner can tell "this floor is done, go upstairs".
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <vector>
 
 #include "travkit/exploration/classified_grid.hpp"
 #include "travkit/exploration/classify.hpp"
 #include "travkit/exploration/frontier_detector.hpp"
+#include "travkit/exploration/valid_area.hpp"
 #include "travkit/mapping/floor_map_set.hpp"
 
 namespace travkit::exploration {
@@ -21,20 +23,37 @@ struct FloorFrontiers {
   std::vector<mapping::FloorLinkEnd> link_ends;  ///< the floor's ends of links, its ways to other floors
 };
 
+/// Each floor's valid area (paper 003 Sec. 4.2.2's polygon, drawn once per
+/// floor, since floors differ in shape): frontiers outside it do not count,
+/// so a floor is explored when none is left inside its polygon.
+using FloorValidAreas = std::map<int, ValidArea>;
+
 /// Runs `detector` (full detection: floors differ, so nothing carries over
 /// from its previous call) on floor `floor`'s grid, classified by the
 /// grid's own thresholds; nullopt when the set has no such floor. A floor
 /// known only as a transition's start (fed mid-stream) has an empty grid
-/// and so no frontier: nothing was seen there yet, not "done".
+/// and so no frontier: nothing was seen there yet, not "done". With an
+/// entry in `areas` for the floor, the detector searches inside it and gets
+/// its own area back afterwards; without one, it keeps its own (none: the
+/// whole grid).
 [[nodiscard]] inline std::optional<FloorFrontiers> floor_frontiers(const mapping::FloorMapSet& set, int floor,
-                                                                   FrontierDetector& detector) {
+                                                                   FrontierDetector& detector,
+                                                                   const FloorValidAreas& areas = {}) {
   const mapping::FloorMap* map = set.find_floor(floor);
   if (!map) return std::nullopt;
   ClassifiedGrid classified;
   classify(map->grid, classified);
   FloorFrontiers out;
   out.floor = floor;
-  out.frontiers = detector.detect(classified);
+  const auto area = areas.find(floor);
+  if (area == areas.end()) {
+    out.frontiers = detector.detect(classified);
+  } else {
+    std::optional<ValidArea> own = detector.valid_area();
+    detector.set_valid_area(area->second);
+    out.frontiers = detector.detect(classified);
+    detector.set_valid_area(std::move(own));
+  }
   out.frontiers_remain = !out.frontiers.empty();
   out.link_ends = set.link_ends(floor);
   return out;
@@ -43,17 +62,19 @@ struct FloorFrontiers {
 /// floor_frontiers of the current floor; nullopt between floors or while
 /// no floor is known.
 [[nodiscard]] inline std::optional<FloorFrontiers> current_floor_frontiers(const mapping::FloorMapSet& set,
-                                                                           FrontierDetector& detector) {
+                                                                           FrontierDetector& detector,
+                                                                           const FloorValidAreas& areas = {}) {
   const std::optional<int> floor = set.current_floor();
   if (!floor) return std::nullopt;
-  return floor_frontiers(set, *floor, detector);
+  return floor_frontiers(set, *floor, detector, areas);
 }
 
 /// floor_frontiers of every floor of the set, in floor id order.
 [[nodiscard]] inline std::vector<FloorFrontiers> all_floor_frontiers(const mapping::FloorMapSet& set,
-                                                                     FrontierDetector& detector) {
+                                                                     FrontierDetector& detector,
+                                                                     const FloorValidAreas& areas = {}) {
   std::vector<FloorFrontiers> out;
-  for (const auto& entry : set.floors()) out.push_back(*floor_frontiers(set, entry.first, detector));
+  for (const auto& entry : set.floors()) out.push_back(*floor_frontiers(set, entry.first, detector, areas));
   return out;
 }
 
