@@ -140,7 +140,7 @@ class FloorMapSet {
   /// The transition BarometricFloorEstimator::finish() returned, if any,
   /// taken as update() takes one, at the last sample's time: the set is
   /// then on its to_floor. Tentative transitions are linked like others.
-  /// 	hrow travkit::Error as update() for a bad transition, or when no
+  /// \throw travkit::Error as update() for a bad transition, or when no
   ///        accepted sample came before.
   void finish(const std::optional<floors::FloorTransition>& last) {
     if (!last) return;
