@@ -47,6 +47,16 @@ class Filter {
   [[nodiscard]] const PffParams& params() const noexcept { return params_; }
   [[nodiscard]] const AngleBins& bins() const noexcept { return bins_; }
 
+  /// A new sensor pose for the frames that follow (a tf lookup, a moving
+  /// mount): only the pose changes, the bins, bands and buffers stay, so
+  /// nothing is allocated. The next scan is the one a Filter built with this
+  /// pose in its parameters would give.
+  /// \throw travkit::Error as PffParams::validate_sensor_pose does; the pose is then unchanged.
+  void set_T_base_sensor(const Pose3d& T_base_sensor) {
+    PffParams::validate_sensor_pose(T_base_sensor);
+    params_.T_base_sensor = T_base_sensor;
+  }
+
   /// Filters one cloud into a scan stamped `stamp` [s]. The reference stays
   /// valid until the next call.
   template <class Cloud>

@@ -89,16 +89,23 @@ struct PffParams {
 
   [[nodiscard]] float sensor_height_m() const noexcept { return static_cast<float>(T_base_sensor.translation().z()); }
 
+  /// The checks validate() makes of T_base_sensor alone, for a pose that
+  /// changes while a filter runs (Filter::set_T_base_sensor).
+  /// \throw travkit::Error for a non-finite entry or a rotation that is not orthonormal.
+  static void validate_sensor_pose(const Pose3d& T_base_sensor) {
+    if (!T_base_sensor.matrix().allFinite())
+      detail::throw_error("PffParams: T_base_sensor has a non-finite entry");
+    if (!T_base_sensor.linear().isUnitary(1e-3))
+      detail::throw_error("PffParams: T_base_sensor's rotation is not orthonormal");
+  }
+
   /// \throw travkit::Error naming the first field out of its range.
   void validate() const {
     using detail::throw_error;
     const auto finite = [](float v) { return std::isfinite(v); };
     if (!(robot_height_m > 0.0f) || !finite(robot_height_m))
       throw_error("PffParams: robot_height_m = ", robot_height_m, " must be finite and > 0");
-    if (!T_base_sensor.matrix().allFinite())
-      throw_error("PffParams: T_base_sensor has a non-finite entry");
-    if (!T_base_sensor.linear().isUnitary(1e-3))
-      throw_error("PffParams: T_base_sensor's rotation is not orthonormal");
+    validate_sensor_pose(T_base_sensor);
     if (!(floor_tolerance_m >= 0.0f) || !finite(floor_tolerance_m))
       throw_error("PffParams: floor_tolerance_m = ", floor_tolerance_m, " must be finite and >= 0");
     if (!(min_obstacle_height_m >= floor_tolerance_m && min_obstacle_height_m <= robot_height_m))

@@ -99,6 +99,20 @@ class CloudToScan {
 
   [[nodiscard]] const CloudToScanParams& params() const noexcept { return params_; }
 
+  /// A new sensor pose in the base frame for the clouds that follow (from a
+  /// tf lookup, say): replaces params().pff.T_base_sensor without rebuilding
+  /// the filter (pff::Filter::set_T_base_sensor: nothing is allocated).
+  /// \throw travkit::Error for a pose PffParams::validate_sensor_pose
+  ///        refuses, and with auto_floor, where the floor gives the pose.
+  void set_T_base_sensor(const Pose3d& T_base_sensor) {
+    if (params_.auto_floor) {
+      travkit::detail::throw_error("CloudToScan::set_T_base_sensor: not with auto_floor, which takes the pose from the floor");
+    }
+    filter_.set_T_base_sensor(turned_to_centre(T_base_sensor));
+    params_.pff.T_base_sensor = T_base_sensor;
+    T_base_sensor_ = T_base_sensor;
+  }
+
   /// Filters one cloud (any type pff::Filter reads, e.g. PointCloud2MessageView::view())
   /// stamped `stamp` [s]. The reference stays valid until the next call.
   template <class Cloud>
@@ -131,8 +145,14 @@ class CloudToScan {
   pff::PffParams params_for(const Pose3d& T_base_sensor) {
     T_base_sensor_ = T_base_sensor;
     pff::PffParams p = params_.filter_params();
-    p.T_base_sensor = Eigen::AngleAxisd(-params_.centre_angle(), Eigen::Vector3d::UnitZ()) * T_base_sensor;
+    p.T_base_sensor = turned_to_centre(T_base_sensor);
     return p;
+  }
+
+  /// The pose the filter uses: the base frame turned so that +x points at
+  /// the middle of the scan (PFF's bins are centred on +x).
+  [[nodiscard]] Pose3d turned_to_centre(const Pose3d& T_base_sensor) const {
+    return Eigen::AngleAxisd(-params_.centre_angle(), Eigen::Vector3d::UnitZ()) * T_base_sensor;
   }
 
   template <class Cloud>
