@@ -1,8 +1,12 @@
 // pff_node: sensor_msgs/PointCloud2 on `cloud_in` -> sensor_msgs/LaserScan
 // on `scan`, in place of pointcloud_to_laserscan, through travkit's PFF
-// (travkit::ros::CloudToScan). Parameters and their units: docs/ros.md.
+// (travkit::ros::CloudToScan). With ~target_frame the sensor's pose comes
+// from tf for each cloud (tf_sensor_pose.hpp). Parameters and their units:
+// docs/ros.md.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -13,6 +17,7 @@
 
 #include "node_params.hpp"
 #include "stats_topic.hpp"
+#include "tf_sensor_pose.hpp"
 #include "travkit/ros/cloud_to_scan.hpp"
 #include "travkit/ros/floors.hpp"
 #include "travkit/ros/laser_scan.hpp"
@@ -22,7 +27,9 @@ namespace {
 
 struct Config {
   travkit::ros::CloudToScanParams scan;
-  std::string output_frame_id;  ///< "" = the cloud's frame
+  std::string output_frame_id;  ///< "" = target_frame, or the cloud's frame without one
+  std::string target_frame;     ///< "" = the sensor pose from the parameters; else from tf
+  double transform_tolerance_s = 0.01;  ///< [s] the longest a tf lookup waits
   bool use_imu = false;
   double imu_max_age_s = 0.5;
   int queue_size = 2;
@@ -33,13 +40,19 @@ struct Config {
 Config read_config(travkit_ros::Parameters& p) {
   Config c;
   travkit::ros::CloudToScanParams& s = c.scan;
-  if (!p.get<std::string>("target_frame", "").empty()) {
-    throw travkit_ros::ParameterError(
-        "parameter ~target_frame is not supported (no tf): give the sensor's pose in the base frame with "
-        "~sensor_x, ~sensor_y, ~sensor_height, ~sensor_roll, ~sensor_pitch, ~sensor_yaw and set "
-        "~output_frame_id");
+  c.target_frame = p.get<std::string>("target_frame", "");
+  c.transform_tolerance_s = p.get<double>("transform_tolerance", c.transform_tolerance_s);
+  if (!std::isfinite(c.transform_tolerance_s) || c.transform_tolerance_s < 0.0) {
+    throw travkit_ros::ParameterError("parameter ~transform_tolerance = " + std::to_string(c.transform_tolerance_s) +
+                                      " must be >= 0 [s]");
   }
-  (void)p.get<double>("transform_tolerance", 0.01);  // meaningful with target_frame only
+  if (!c.target_frame.empty() && !travkit_ros::kHaveTf2) {
+    throw travkit_ros::ParameterError(
+        "parameter ~target_frame = '" + c.target_frame +
+        "' needs tf, and this pff_node was built without tf2_ros (Debian: libtf2-ros-dev; rebuild after installing "
+        "it), or give the sensor's pose in the base frame with ~sensor_x, ~sensor_y, ~sensor_height, ~sensor_roll, "
+        "~sensor_pitch, ~sensor_yaw instead");
+  }
   const int concurrency = p.get<int>("concurrency_level", 1);
   if (concurrency != 1) ROS_WARN("pff_node: ~concurrency_level = %d: one cloud is filtered at a time", concurrency);
   s.min_height = p.get<double>("min_height", s.min_height);
@@ -56,6 +69,10 @@ Config read_config(travkit_ros::Parameters& p) {
   travkit_ros::read_stair_params(p, s.pff);
   s.pff.intensity_field = p.get<std::string>("intensity_field", "");
   s.auto_floor = p.get<bool>("auto_floor", false);
+  if (s.auto_floor && !c.target_frame.empty()) {
+    throw travkit_ros::ParameterError("parameters ~auto_floor and ~target_frame exclude each other: the sensor's pose "
+                                      "comes either from the floor or from tf");
+  }
   c.output_frame_id = p.get<std::string>("output_frame_id", "");
   c.use_imu = p.get<bool>("use_imu", false);
   c.imu_max_age_s = p.get<double>("imu_max_age", c.imu_max_age_s);
@@ -69,7 +86,11 @@ Config read_config(travkit_ros::Parameters& p) {
 class CloudToScanNode {
  public:
   CloudToScanNode(::ros::NodeHandle& nh, ::ros::NodeHandle& private_nh, const Config& config)
-      : config_(config), converter_(config.scan), stats_(private_nh, config.diagnostics_period_s) {
+      : config_(config), converter_(config.scan), T_base_sensor_(config.scan.pff.T_base_sensor),
+        stats_(private_nh, config.diagnostics_period_s) {
+    if (!config.target_frame.empty()) {
+      tf_ = std::make_unique<travkit_ros::TfSensorPose>(config.target_frame, config.transform_tolerance_s);
+    }
     publisher_ = nh.advertise<sensor_msgs::LaserScan>("scan", 10);
     subscriber_ = nh.subscribe("cloud_in", static_cast<std::uint32_t>(config.queue_size), &CloudToScanNode::on_cloud, this);
     if (config.use_imu) imu_subscriber_ = nh.subscribe("imu", 50, &CloudToScanNode::on_imu, this);
@@ -83,13 +104,16 @@ class CloudToScanNode {
   void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& message) {
     const auto start = std::chrono::steady_clock::now();
     try {
+      if (tf_ && !use_tf_pose(*message)) {
+        ++timing_.dropped;
+        return;
+      }
       const travkit::ros::PointCloud2MessageView cloud(*message);
       const double stamp = travkit::ros::stamp_to_seconds(message->header.stamp);
       const bool level = imu_ && std::abs(imu_->t_s - stamp) <= config_.imu_max_age_s;
       const travkit::LaserScan& scan =
           level ? converter_.process(cloud.view(), stamp, imu_->gravity_in_sensor()) : converter_.process(cloud.view(), stamp);
-      travkit::ros::to_scan_message(scan, config_.output_frame_id.empty() ? message->header.frame_id : config_.output_frame_id,
-                                    out_);
+      travkit::ros::to_scan_message(scan, scan_frame(*message), out_);
       publisher_.publish(out_);
       stats_.offer(message->header.stamp, converter_.stats());
     } catch (const travkit::Error& e) {
@@ -110,8 +134,47 @@ class CloudToScanNode {
     }
   }
 
+  /// The scan's frame: ~output_frame_id, else ~target_frame, else the cloud's.
+  const std::string& scan_frame(const sensor_msgs::PointCloud2& message) const {
+    if (!config_.output_frame_id.empty()) return config_.output_frame_id;
+    return tf_ ? tf_->target_frame() : message.header.frame_id;
+  }
+
+  /// Looks up the cloud's pose in ~target_frame and hands it to the filter
+  /// when it changed (no rebuild: CloudToScan::set_T_base_sensor). False,
+  /// with a throttled error naming both frames, when tf has none in time.
+  bool use_tf_pose(const sensor_msgs::PointCloud2& message) {
+    const std::optional<travkit::Pose3d> T = tf_->lookup(message.header.frame_id, message.header.stamp, tf_error_);
+    if (!T) {
+      ROS_ERROR_THROTTLE(1.0, "pff_node: dropped a cloud: no transform from '%s' to target_frame '%s' at %u.%09u "
+                         "within transform_tolerance = %.3f s: %s",
+                         message.header.frame_id.c_str(), tf_->target_frame().c_str(), message.header.stamp.sec,
+                         message.header.stamp.nsec, config_.transform_tolerance_s, tf_error_.c_str());
+      return false;
+    }
+    if (T->matrix() == T_base_sensor_.matrix()) return true;
+    converter_.set_T_base_sensor(*T);
+    T_base_sensor_ = *T;
+    const Eigen::Vector3d t = T->translation();
+    if (config_.output_frame_id.empty() && std::hypot(t.x(), t.y()) > kFootprintToleranceM) {
+      // PFF measures ranges from the floor under the sensor (its stair
+      // rule follows the sensor's rays), not from target_frame's origin.
+      ROS_WARN_THROTTLE(10.0, "pff_node: the sensor (frame '%s') is %.3f m, %.3f m from target_frame '%s''s origin; "
+                        "the scan's ranges are measured from the floor under the sensor: publish that frame (a "
+                        "static transform from '%s' with translation %.3f %.3f 0) and name it in ~output_frame_id",
+                        message.header.frame_id.c_str(), t.x(), t.y(), tf_->target_frame().c_str(),
+                        tf_->target_frame().c_str(), t.x(), t.y());
+    }
+    return true;
+  }
+
+  static constexpr double kFootprintToleranceM = 1e-3;
+
   Config config_;
   travkit::ros::CloudToScan converter_;
+  std::unique_ptr<travkit_ros::TfSensorPose> tf_;  ///< with ~target_frame only
+  travkit::Pose3d T_base_sensor_;                   ///< the pose the filter has
+  std::string tf_error_;
   std::optional<travkit::ros::ImuSample> imu_;
   travkit_ros::StatsTopic stats_;
   sensor_msgs::LaserScan out_;
