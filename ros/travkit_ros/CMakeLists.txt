@@ -62,11 +62,11 @@ if(CATKIN_DEVEL_PREFIX)
   install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()
 
-# The test against a real roscore (label ros): messages built from the
-# bundled data, published to the nodes (a bag played with rosbag for
-# floor_node), compared with the library's own result (scan_reference,
-# floor_reference) bit for bit. Skipped (exit 77) when
-# roscore or rospy is missing.
+# The test against a real roscore (label ros): bags built from the bundled
+# data and played with rosbag into the nodes (pff_node also with
+# ~target_frame when it has tf2_ros), compared with the library's own result
+# (scan_reference, floor_reference) bit for bit. Skipped (exit 77) when
+# roscore, rospy or rosbag is missing.
 option(TRAVKIT_ROS_BUILD_TESTS "Build and register the nodes' test against a real roscore" ON)
 if(TRAVKIT_ROS_BUILD_TESTS)
   enable_testing()
@@ -81,5 +81,6 @@ if(TRAVKIT_ROS_BUILD_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/roscore_test.sh $<TARGET_FILE_DIR:pff_node>
                    $<TARGET_FILE:travkit_ros_scan_reference> ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data
                    $<TARGET_FILE:travkit_ros_floor_reference>)
-  set_tests_properties(ros_nodes_against_roscore PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 240)
+  set_tests_properties(ros_nodes_against_roscore PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 240
+                       ENVIRONMENT TRAVKIT_ROS_TF2=${TRAVKIT_ROS_HAVE_TF2})
 endif()

@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
 # The nodes against a real roscore on a loopback port picked for this run:
-# parameter errors reported at start-up, then the bundled VLP-16 frame and
-# Kinect depth frame published through the master, every scan and every
-# ~stats message compared with the library's own (publish_and_compare.py); then a bag of the stair racer's
-# barometer log played into floor_node, its floor events compared with the
-# library's (floor_bag_and_compare.py).
+# parameter errors reported at start-up, then a bag of the bundled VLP-16
+# frame and Kinect depth frame played into pff_node and depth_pff_node (and
+# into a pff_node with ~target_frame, the static transform on /tf_static),
+# every scan and every ~stats message compared with the library's own
+# (scan_bag_and_compare.py); then a bag of the stair racer's barometer log
+# played into floor_node, its floor events compared with the library's
+# (floor_bag_and_compare.py).
 #
 #   roscore_test.sh NODE_DIR REFERENCE_PROGRAM DATA_DIR [FLOOR_REFERENCE_PROGRAM]
 #
 # Without FLOOR_REFERENCE_PROGRAM the floor_node part is left out.
+# TRAVKIT_ROS_TF2=1 says pff_node was built with tf2_ros, 0 without (then
+# ~target_frame must stop it at start-up); unset, ldd tells.
 #
-# Exit status: 0 passed, 1 failed, 77 skipped (no roscore or rospy, or no
-# rosbag for the floor_node part: ctest's SKIP_RETURN_CODE). Everything it
+# Exit status: 0 passed, 1 failed, 77 skipped (no roscore, rospy or rosbag,
+# or no tf2_msgs for Python when pff_node has tf: ctest's SKIP_RETURN_CODE). Everything it
 # starts runs under `timeout`, in a process group of its own ended by its id
 # on exit, so a hung node or master cannot outlive the test or hold up CI.
 set -euo pipefail
@@ -27,9 +31,18 @@ if ! command -v roscore >/dev/null 2>&1 || ! "$python" -c 'import rospy, rosgrap
        "(apt-get install --no-install-recommends python3-roslaunch python3-rospy python3-sensor-msgs)"
   exit 77
 fi
-if [ -n "$floor_reference" ] && { ! command -v rosbag >/dev/null 2>&1 || ! "$python" -c 'import rosbag, std_msgs.msg' 2>/dev/null; }; then
+if ! command -v rosbag >/dev/null 2>&1 || ! "$python" -c 'import rosbag, std_msgs.msg' 2>/dev/null; then
   echo "roscore_test: SKIP: rosbag or std_msgs for Python is not installed" \
        "(apt-get install --no-install-recommends python3-rosbag python3-std-msgs)"
+  exit 77
+fi
+if [ -z "${TRAVKIT_ROS_TF2:-}" ]; then
+  TRAVKIT_ROS_TF2=0
+  if ldd "$node_dir/pff_node" 2>/dev/null | grep -q libtf2_ros; then TRAVKIT_ROS_TF2=1; fi
+fi
+if [ "$TRAVKIT_ROS_TF2" = 1 ] && ! "$python" -c 'import tf2_msgs.msg, geometry_msgs.msg' 2>/dev/null; then
+  echo "roscore_test: SKIP: pff_node has tf2_ros but tf2_msgs for Python is not installed" \
+       "(apt-get install --no-install-recommends python3-tf2-msgs)"
   exit 77
 fi
 
@@ -86,6 +99,22 @@ if [ "$status" -ne 2 ] || ! grep -q "diagnostics_period" "$scratch/bad_period.lo
   echo "roscore_test: FAIL: a negative ~diagnostics_period gave exit status $status:"; cat "$scratch/bad_period.log"
   exit 1
 fi
+status=0
+timeout 30 "$node_dir/pff_node" __name:=bad_tolerance _transform_tolerance:=-0.5 >"$scratch/bad_tolerance.log" 2>&1 ||
+  status=$?
+if [ "$status" -ne 2 ] || ! grep -q "transform_tolerance" "$scratch/bad_tolerance.log"; then
+  echo "roscore_test: FAIL: a negative ~transform_tolerance gave exit status $status:"; cat "$scratch/bad_tolerance.log"
+  exit 1
+fi
+if [ "$TRAVKIT_ROS_TF2" != 1 ]; then
+  # Built without tf2_ros: ~target_frame is refused at start-up, by name.
+  status=0
+  timeout 30 "$node_dir/pff_node" __name:=no_tf _target_frame:=base_link >"$scratch/no_tf.log" 2>&1 || status=$?
+  if [ "$status" -ne 2 ] || ! grep -q "target_frame = 'base_link' needs tf" "$scratch/no_tf.log"; then
+    echo "roscore_test: FAIL: ~target_frame without tf2_ros gave exit status $status:"; cat "$scratch/no_tf.log"; exit 1
+  fi
+  echo "roscore_test: built without tf2_ros, ~target_frame is refused: $(grep -m1 target_frame "$scratch/no_tf.log")"
+fi
 if [ -n "$floor_reference" ]; then
   status=0
   timeout 30 "$node_dir/floor_node" __name:=bad_floor_params _window_s:=500.0 >"$scratch/bad_floor.log" 2>&1 || status=$?
@@ -104,6 +133,17 @@ start "$scratch/depth_node.log" "$node_dir/depth_pff_node" image:=/camera/depth/
   _sensor_height:=0.6 _range_min:=0.45 _range_max:=10.0
 depth_node=$started
 nodes=("$cloud_node" "$depth_node")
+tf_args=()
+if [ "$TRAVKIT_ROS_TF2" = 1 ]; then
+  # The sensor's pose from tf (base_link -> velodyne, published by the
+  # test), not from ~sensor_*; the scan in base_link.
+  start "$scratch/tf_node.log" "$node_dir/pff_node" __name:=tf_pff_node cloud_in:=/tf_points scan:=/tf_scan \
+    _angle_min:=-3.141592653589793 _angle_max:=3.141592653589793 _angle_increment:=0.006981317007977318 \
+    _min_height:=0.05 _max_height:=0.40 _range_min:=0.05 _range_max:=30.0 \
+    _target_frame:=base_link _transform_tolerance:=0.05
+  nodes+=("$started")
+  tf_args=(--tf)
+fi
 if [ -n "$floor_reference" ]; then
   start "$scratch/floor_node.log" "$node_dir/floor_node" pressure:=/pressure
   floor_node=$started
@@ -111,8 +151,8 @@ if [ -n "$floor_reference" ]; then
 fi
 
 status=0
-timeout 200 "$python" "$here/publish_and_compare.py" --reference "$reference" --data "$data_dir" \
-  ${TRAVKIT_ROS_SWEEP:+--sweep} || status=$?
+timeout 200 "$python" "$here/scan_bag_and_compare.py" --reference "$reference" --data "$data_dir" \
+  --bag "$scratch/scans.bag" "${tf_args[@]}" || status=$?
 if [ -n "$floor_reference" ]; then
   # The stair racer: 33 climbs by stairs and 33 rides down over ten hours,
   # played at 2000 times real time (about 19 s).
@@ -128,6 +168,18 @@ for node in "${nodes[@]}"; do
 done
 wait "${nodes[@]}" 2>/dev/null || true
 grep -h "processing\|dropped a cloud" "$scratch/cloud_node.log" "$scratch/depth_node.log" || true
+if [ "$TRAVKIT_ROS_TF2" = 1 ]; then
+  grep -h "processing\|dropped a cloud\|target_frame" "$scratch/tf_node.log" || true
+  # The cloud from a frame tf does not know: an error naming both frames.
+  if ! grep -q "dropped a cloud: no transform from 'lidar_without_tf' to target_frame 'base_link'" "$scratch/tf_node.log"; then
+    echo "roscore_test: FAIL: the tf node did not report the cloud it had no transform for"; status=1
+  fi
+  # The sensor is 0.12 m, -0.05 m off base_link's origin: the scan's origin
+  # is under the sensor, and the node says so.
+  if ! grep -q "is 0.120 m, -0.050 m from target_frame 'base_link''s origin" "$scratch/tf_node.log"; then
+    echo "roscore_test: FAIL: the tf node did not warn about the sensor's offset from base_link"; status=1
+  fi
+fi
 if [ -n "$floor_reference" ]; then
   grep -h "dropped a pressure sample\|samples used" "$scratch/floor_node.log" || true
   # The NaN pressure and the stamp 1000 s back in the bag: each logged as
@@ -149,6 +201,7 @@ if ! grep -q "dropped a cloud" "$scratch/cloud_node.log"; then
 fi
 if [ "$status" -ne 0 ]; then
   echo "--- cloud node"; cat "$scratch/cloud_node.log"; echo "--- depth node"; cat "$scratch/depth_node.log"
+  if [ "$TRAVKIT_ROS_TF2" = 1 ]; then echo "--- tf node"; cat "$scratch/tf_node.log"; fi
   if [ -n "$floor_reference" ]; then echo "--- floor node"; tail -n 100 "$scratch/floor_node.log"; fi
   echo "roscore_test: FAILED"
   exit 1

@@ -3,6 +3,7 @@
 // travkit's readers and filtered directly.
 //
 //   travkit_ros_scan_reference cloud FILE.pcd SENSOR_HEIGHT MIN_HEIGHT MAX_HEIGHT HALF_FOV_RAD INCREMENT_RAD RANGE_MIN RANGE_MAX
+//   travkit_ros_scan_reference cloud_tf FILE.pcd TX TY TZ QX QY QZ QW MIN_HEIGHT MAX_HEIGHT HALF_FOV_RAD INCREMENT_RAD RANGE_MIN RANGE_MAX
 //   travkit_ros_scan_reference depth FILE.pgm FX FY CX CY SENSOR_HEIGHT RANGE_MIN RANGE_MAX
 //
 // prints one range per line (%.9g, so float32 values survive the text
@@ -10,6 +11,9 @@
 // frame's pff::FrameStats under the keys the nodes use on ~stats. The cloud case builds pff::PffParams
 // by hand (field of view 2 * HALF_FOV_RAD centred on +x), not through
 // travkit::ros::CloudToScan, so the node's parameter mapping is checked too.
+// cloud_tf takes the sensor's pose as a tf transform (translation and
+// quaternion, converted as pff_node converts a lookup) and builds a new
+// filter with it, where the node hands the pose to its running one.
 #include <algorithm>
 #include <cinttypes>
 #include <cmath>
@@ -25,6 +29,7 @@
 #include "travkit/io/pnm.hpp"
 #include "travkit/pff/filter.hpp"
 #include "travkit/ros/depth_to_scan.hpp"
+#include "../src/transform_pose.hpp"
 
 namespace {
 
@@ -55,16 +60,17 @@ double number(const char* text) {
   return value;
 }
 
-int cloud(char** a) {
-  const travkit::io::PcdCloud pcd = travkit::io::read_pcd_file(a[0]);
+/// a: MIN_HEIGHT MAX_HEIGHT HALF_FOV_RAD INCREMENT_RAD RANGE_MIN RANGE_MAX.
+int cloud(const char* file, const travkit::Pose3d& T_base_sensor, char** a) {
+  const travkit::io::PcdCloud pcd = travkit::io::read_pcd_file(file);
   travkit::pff::PffParams p;
-  p.T_base_sensor = travkit::make_pose(0.0, 0.0, number(a[1]));
-  p.min_obstacle_height_m = float(number(a[2]));
-  p.robot_height_m = float(number(a[3]));
-  p.fov_deg = std::min(360.0f, float(travkit::rad_to_deg(2.0 * number(a[4]))));
-  p.resolution_deg = float(travkit::rad_to_deg(number(a[5])));
-  p.range_min_m = float(number(a[6]));
-  p.range_max_m = float(number(a[7]));
+  p.T_base_sensor = T_base_sensor;
+  p.min_obstacle_height_m = float(number(a[0]));
+  p.robot_height_m = float(number(a[1]));
+  p.fov_deg = std::min(360.0f, float(travkit::rad_to_deg(2.0 * number(a[2]))));
+  p.resolution_deg = float(travkit::rad_to_deg(number(a[3])));
+  p.range_min_m = float(number(a[4]));
+  p.range_max_m = float(number(a[5]));
   travkit::pff::Filter filter(p);
   print(filter.process(pcd.view(), 0.0).ranges);
   print_stats(filter.stats());
@@ -97,7 +103,15 @@ int depth(char** a) {
 int main(int argc, char** argv) {
   try {
     const std::string mode = argc > 1 ? argv[1] : "";
-    if (mode == "cloud" && argc == 10) return cloud(argv + 2);
+    if (mode == "cloud" && argc == 10) return cloud(argv[2], travkit::make_pose(0.0, 0.0, number(argv[3])), argv + 4);
+    if (mode == "cloud_tf" && argc == 16) {
+      struct {
+        struct { double x, y, z; } translation;
+        struct { double x, y, z, w; } rotation;
+      } t{{number(argv[3]), number(argv[4]), number(argv[5])},
+          {number(argv[6]), number(argv[7]), number(argv[8]), number(argv[9])}};
+      return cloud(argv[2], travkit_ros::pose_from_transform(t), argv + 10);
+    }
     if (mode == "depth" && argc == 10) return depth(argv + 2);
     std::fprintf(stderr, "usage: see the comment at the top of scan_reference.cpp\n");
     return 2;
