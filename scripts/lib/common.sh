@@ -16,13 +16,14 @@ TRAVKIT_DEBIAN_PACKAGES=(
   python3-numpy python3-pytest python3-venv  # its arrays, its tests, the install check's clean prefix
 )
 
-# ROS 1 as Debian 12 ships it (about 75 packages, 70 s): the ROS 1 message
+# ROS 1 as Debian 12 ships it (about 75 packages, 70 s; tf2 18 more): the ROS 1 message
 # tests, the nodes of ros/travkit_ros and their test against a real roscore
 # (docs/ros.md). Installed apart from the list above, so a system without
 # them (another Debian release) still runs everything else.
 TRAVKIT_ROS_DEBIAN_PACKAGES=(
   libroscpp-dev libsensor-msgs-dev libstd-msgs-dev libnav-msgs-dev catkin   # the nodes, the message tests
   python3-rospy python3-roslaunch python3-rostopic python3-rosbag python3-sensor-msgs python3-std-msgs  # roscore, the test's publisher, its bag
+  libtf2-ros-dev python3-tf2-msgs   # pff_node's ~target_frame (optional in the build), the test's /tf_static
 )
 
 travkit_missing_packages() {
