@@ -73,7 +73,8 @@ class DepthToScanNode {
  private:
   void on_info(const sensor_msgs::CameraInfo::ConstPtr& message) { info_ = message; }
 
-  void on_image(const sensor_msgs::Image::ConstPtr& message) {
+  void on_image(const ::ros::MessageEvent<const sensor_msgs::Image>& event) {
+    const sensor_msgs::Image::ConstPtr& message = event.getConstMessage();
     if (!info_) {
       ROS_WARN_THROTTLE(2.0, "depth_pff_node: no CameraInfo yet; image dropped");
       ++timing_.dropped;
@@ -85,7 +86,7 @@ class DepthToScanNode {
       const travkit::LaserScan& scan = converter_.process(*message, *info_, stamp);
       travkit::ros::to_scan_message(scan, config_.output_frame_id, out_);
       publisher_.publish(out_);
-      stats_.offer(message->header.stamp, converter_.stats());
+      stats_.offer(message->header.stamp, converter_.stats(), event.getReceiptTime());
     } catch (const travkit::Error& e) {
       ++timing_.dropped;
       ROS_ERROR_THROTTLE(1.0, "depth_pff_node: dropped an image: %s", e.what());

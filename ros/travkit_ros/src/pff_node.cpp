@@ -101,7 +101,8 @@ class CloudToScanNode {
  private:
   void on_imu(const sensor_msgs::Imu::ConstPtr& message) { imu_ = travkit::ros::imu_sample(*message); }
 
-  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& message) {
+  void on_cloud(const ::ros::MessageEvent<const sensor_msgs::PointCloud2>& event) {
+    const sensor_msgs::PointCloud2::ConstPtr& message = event.getConstMessage();
     const auto start = std::chrono::steady_clock::now();
     try {
       if (tf_ && !use_tf_pose(*message)) {
@@ -115,7 +116,7 @@ class CloudToScanNode {
           level ? converter_.process(cloud.view(), stamp, imu_->gravity_in_sensor()) : converter_.process(cloud.view(), stamp);
       travkit::ros::to_scan_message(scan, scan_frame(*message), out_);
       publisher_.publish(out_);
-      stats_.offer(message->header.stamp, converter_.stats());
+      stats_.offer(message->header.stamp, converter_.stats(), event.getReceiptTime());
     } catch (const travkit::Error& e) {
       // A malformed cloud is the producer's bug: say so and keep running.
       ++timing_.dropped;

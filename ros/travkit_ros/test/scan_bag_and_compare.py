@@ -122,12 +122,17 @@ def check_stats(name, collector, expected, failures, count_range):
         failures.append("%s: %d messages on its stats topic, expected %d to %d"
                         % (name, len(lines), count_range[0], count_range[1]))
     for line in lines:
-        got = {k: v for k, v in line.items() if k != "stamp"}
+        got = {k: v for k, v in line.items() if k not in ("stamp", "latency_ms")}
         if got != expected:
             failures.append("%s stats at %s: %r, expected %r" % (name, line.get("stamp"), got, expected))
             return
-    print("%s: %d stats messages, each equal to the library's (%s)"
-          % (name, len(lines), " ".join("%s=%d" % kv for kv in sorted(expected.items()))))
+        latency = line.get("latency_ms")
+        if latency is None or not 0.0 <= latency < 10000.0:
+            failures.append("%s stats at %s: latency_ms %r, expected a time in ms" % (name, line.get("stamp"), latency))
+            return
+    print("%s: %d stats messages, each equal to the library's (%s); latency_ms %s"
+          % (name, len(lines), " ".join("%s=%d" % kv for kv in sorted(expected.items())),
+             " ".join("%.3f" % line["latency_ms"] for line in lines[:5]) + (" ..." if len(lines) > 5 else "")))
 
 
 def static_transform():

@@ -81,9 +81,9 @@ def reference(command):
 
 def parse_stats(line):
     """`key=value key=value ...` (a node's ~stats message) as a dict of ints,
-    except the stamp, kept as text."""
+    except the stamp, kept as text, and latency_ms, a float."""
     fields = dict(pair.split("=", 1) for pair in line.split())
-    return {k: (v if k == "stamp" else int(v)) for k, v in fields.items()}
+    return {k: (v if k == "stamp" else float(v) if k == "latency_ms" else int(v)) for k, v in fields.items()}
 
 
 def as_float32(values):
