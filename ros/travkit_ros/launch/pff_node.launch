@@ -1,6 +1,7 @@
 <!-- pff_node in place of pointcloud_to_laserscan: the same topics
-     (cloud_in, scan) and parameter names; heights are above the floor and the
-     sensor's pose in the base frame is given instead of target_frame. docs/ros.md. -->
+     (cloud_in, scan) and parameter names; heights are above the floor. The
+     sensor's pose in the base frame is given here (sensor_*); or set
+     target_frame to take it from tf (then leave sensor_* out). docs/ros.md. -->
 <launch>
   <arg name="cloud" default="/velodyne_points"/>
   <arg name="scan" default="/scan"/>

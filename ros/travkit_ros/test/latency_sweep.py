@@ -89,13 +89,16 @@ class Scans:
         from sensor_msgs.msg import LaserScan
         from std_msgs.msg import String
         self.lock = threading.Lock()
-        self.stamps, self.latencies = set(), []
+        self.stamps, self.latencies, self.first, self.last = set(), [], None, None
         self.scan_sub = rospy.Subscriber(scan_topic, LaserScan, self.on_scan, queue_size=10000)
         self.stats_sub = rospy.Subscriber(stats_topic, String, self.on_stats, queue_size=10000)
 
     def on_scan(self, msg):
+        now = time.monotonic()
         with self.lock:
             self.stamps.add(msg.header.stamp.to_nsec())
+            self.first = now if self.first is None else self.first
+            self.last = now
 
     def on_stats(self, msg):
         from scan_messages import parse_stats
@@ -105,7 +108,7 @@ class Scans:
 
     def reset(self):
         with self.lock:
-            self.stamps, self.latencies = set(), []
+            self.stamps, self.latencies, self.first, self.last = set(), [], None, None
 
 
 NODES = {
@@ -152,13 +155,15 @@ def sweep(case, rates, copies, args, env, scratch):
         frames, processing_ms = node_processing(log_path)
         with scans.lock:
             received, latencies = len(scans.stamps), sorted(scans.latencies)
+            span = scans.last - scans.first if received > 1 else 0.0
         row = {"case": case, "rate": rate, "copies": copies, "filtered": frames, "scans": received,
+               "out_rate": (received - 1) / span if span > 0 else float("nan"),
                "median": statistics.median(latencies) if latencies else float("nan"),
                "p90": latencies[int(0.9 * (len(latencies) - 1))] if latencies else float("nan"),
                "max": latencies[-1] if latencies else float("nan"), "processing": processing_ms}
         rows.append(row)
-        print("%s at %d Hz: %d of %d scans, latency median %.2f ms, p90 %.2f ms; node filtered %s, %.3f ms mean"
-              % (case, rate, row["scans"], copies, row["median"], row["p90"], frames if frames is not None else -1,
+        print("%s at %d Hz: %d of %d scans (%.0f scans/s), latency median %.2f ms, p90 %.2f ms; node filtered %s, %.3f ms mean"
+              % (case, rate, row["scans"], copies, row["out_rate"], row["median"], row["p90"], frames if frames is not None else -1,
                  processing_ms if processing_ms is not None else float("nan")), file=sys.stderr)
     os.remove(bag)
     scans.scan_sub.unregister()
@@ -205,13 +210,13 @@ def main():
         subprocess.run(["rm", "-rf", scratch], check=False)
 
     frames = {"cloud": "VLP-16, 14,831 points -> 900 beams", "depth": "640 x 480 depth -> 641 beams"}
-    print("| node, frame | rate [Hz] | scans / copies played | filtered by the node | latency median [ms] "
-          "| p90 [ms] | max [ms] | node processing, mean [ms] |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| node, frame | played at [Hz] | scans / copies played | scans/s, first to last | filtered by the node "
+          "| latency median [ms] | p90 [ms] | max [ms] | node processing, mean [ms] |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print("| %s | %d | %d / %d (%.0f %%) | %s | %.2f | %.2f | %.2f | %s |"
+        print("| %s | %d | %d / %d (%.0f %%) | %.0f | %s | %.2f | %.2f | %.2f | %s |"
               % ("pff_node, " + frames["cloud"] if r["case"] == "cloud" else "depth_pff_node, " + frames["depth"],
-                 r["rate"], r["scans"], r["copies"], 100.0 * r["scans"] / r["copies"],
+                 r["rate"], r["scans"], r["copies"], 100.0 * r["scans"] / r["copies"], r["out_rate"],
                  r["filtered"] if r["filtered"] is not None else "?", r["median"], r["p90"], r["max"],
                  "%.3f" % r["processing"] if r["processing"] is not None else "?"))
     return 0
