@@ -31,6 +31,19 @@ if(CATKIN_DEVEL_PREFIX)  # set by catkin_make / catkin build
   catkin_package(CATKIN_DEPENDS roscpp sensor_msgs std_msgs)
 endif()
 
+# tf2_ros (Debian: libtf2-ros-dev) for pff_node's ~target_frame. Optional:
+# without it pff_node builds and refuses ~target_frame at start-up.
+option(TRAVKIT_ROS_USE_TF2 "Give pff_node ~target_frame through tf2_ros when pkg-config finds it" ON)
+set(TRAVKIT_ROS_HAVE_TF2 0)
+if(TRAVKIT_ROS_USE_TF2)
+  pkg_check_modules(TRAVKIT_ROS_TF2 QUIET IMPORTED_TARGET tf2_ros)
+  if(TRAVKIT_ROS_TF2_FOUND)
+    set(TRAVKIT_ROS_HAVE_TF2 1)
+  else()
+    message(STATUS "travkit_ros: tf2_ros not found (Debian: libtf2-ros-dev): pff_node without ~target_frame")
+  endif()
+endif()
+
 foreach(_node IN ITEMS pff_node depth_pff_node floor_node)
   add_executable(${_node} src/${_node}.cpp)
   target_link_libraries(${_node} PRIVATE travkit::travkit PkgConfig::TRAVKIT_ROS_ROSCPP)
@@ -41,15 +54,19 @@ foreach(_node IN ITEMS pff_node depth_pff_node floor_node)
     install(TARGETS ${_node} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   endif()
 endforeach()
+target_compile_definitions(pff_node PRIVATE TRAVKIT_ROS_HAVE_TF2=${TRAVKIT_ROS_HAVE_TF2})
+if(TRAVKIT_ROS_HAVE_TF2)
+  target_link_libraries(pff_node PRIVATE PkgConfig::TRAVKIT_ROS_TF2)
+endif()
 if(CATKIN_DEVEL_PREFIX)
   install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()
 
-# The test against a real roscore (label ros): messages built from the
-# bundled data, published to the nodes (a bag played with rosbag for
-# floor_node), compared with the library's own result (scan_reference,
-# floor_reference) bit for bit. Skipped (exit 77) when
-# roscore or rospy is missing.
+# The test against a real roscore (label ros): bags built from the bundled
+# data and played with rosbag into the nodes (pff_node also with
+# ~target_frame when it has tf2_ros), compared with the library's own result
+# (scan_reference, floor_reference) bit for bit. Skipped (exit 77) when
+# roscore, rospy or rosbag is missing.
 option(TRAVKIT_ROS_BUILD_TESTS "Build and register the nodes' test against a real roscore" ON)
 if(TRAVKIT_ROS_BUILD_TESTS)
   enable_testing()
@@ -64,5 +81,6 @@ if(TRAVKIT_ROS_BUILD_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/roscore_test.sh $<TARGET_FILE_DIR:pff_node>
                    $<TARGET_FILE:travkit_ros_scan_reference> ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data
                    $<TARGET_FILE:travkit_ros_floor_reference>)
-  set_tests_properties(ros_nodes_against_roscore PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 240)
+  set_tests_properties(ros_nodes_against_roscore PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 240
+                       ENVIRONMENT TRAVKIT_ROS_TF2=${TRAVKIT_ROS_HAVE_TF2})
 endif()
