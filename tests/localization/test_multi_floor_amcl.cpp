@@ -124,7 +124,7 @@ std::vector<Pose2> floor0_route(const OccupancyGrid& grid) {  // 25 m, ends at t
   return route(grid, {{2.0, 4.0}, {4.75, 4.5}, {4.75, 8.0}, {8.0, 10.0}, {12.0, 10.5}, {14.5, 9.0}, {14.5, 1.5}});
 }
 
-std::vector<Pose2> floor1_route(const OccupancyGrid& grid) {  // 27 m from the stairs' landing
+std::vector<Pose2> floor1_route(const OccupancyGrid& grid) {  // 28 m from the stairs' landing
   return route(grid, {{14.5, 2.0}, {11.75, 2.0}, {11.75, 6.0}, {9.5, 7.75}, {4.0, 7.75}, {3.0, 10.0}, {4.5, 3.0},
                       {1.5, 2.5}});
 }
@@ -353,7 +353,7 @@ TEST_CASE("MultiFloorAmcl starts globally on floor 1 when no link is known", "[l
     REQUIRE(loc.stats().inits_at_link == 0);
     // Converged as test_amcl.cpp's global trials are (within 0.2 m and 5 deg
     // at every update to the end), within 6 m of the event (measured: at the
-    // first update on 4 seeds of 10, at most 3.8 m on), with AMCL's default
+    // first update on 3 seeds of 10, at most 3.8 m on), with AMCL's default
     // 5,000 particles; then the tracking limits of test_amcl.cpp.
     REQUIRE(trip.floor1.good_since_m >= 0.0);
     REQUIRE(trip.floor1.good_since_m <= 0.1 * kWalkBeforeEvent + 6.0);
