@@ -27,9 +27,12 @@ namespace {
 
 struct Config {
   travkit::ros::CloudToScanParams scan;
-  std::string output_frame_id;  ///< "" = target_frame, or the cloud's frame without one
+  std::string output_frame_id;  ///< "" = target_frame (or <cloud>_footprint, see scan_frame), or the cloud's frame without one
   std::string target_frame;     ///< "" = the sensor pose from the parameters; else from tf
   double transform_tolerance_s = 0.01;  ///< [s] the longest a tf lookup waits
+  /// With ~target_frame and the sensor off its origin: broadcast the scan's
+  /// frame (the floor under the sensor, target_frame's axes) on tf.
+  bool publish_scan_frame = true;
   bool use_imu = false;
   double imu_max_age_s = 0.5;
   int queue_size = 2;
@@ -74,6 +77,7 @@ Config read_config(travkit_ros::Parameters& p) {
                                       "comes either from the floor or from tf");
   }
   c.output_frame_id = p.get<std::string>("output_frame_id", "");
+  c.publish_scan_frame = p.get<bool>("publish_scan_frame", c.publish_scan_frame);
   c.use_imu = p.get<bool>("use_imu", false);
   c.imu_max_age_s = p.get<double>("imu_max_age", c.imu_max_age_s);
   c.queue_size = p.get<int>("queue_size", c.queue_size);
@@ -115,6 +119,10 @@ class CloudToScanNode {
       const travkit::LaserScan& scan =
           level ? converter_.process(cloud.view(), stamp, imu_->gravity_in_sensor()) : converter_.process(cloud.view(), stamp);
       travkit::ros::to_scan_message(scan, scan_frame(*message), out_);
+      if (tf_ && broadcast_scan_frame()) {
+        const Eigen::Vector3d t = T_base_sensor_.translation();
+        tf_->broadcast_offset_frame(out_.header.frame_id, t.x(), t.y(), message->header.stamp);
+      }
       publisher_.publish(out_);
       stats_.offer(message->header.stamp, converter_.stats(), event.getReceiptTime());
     } catch (const travkit::Error& e) {
@@ -135,10 +143,27 @@ class CloudToScanNode {
     }
   }
 
-  /// The scan's frame: ~output_frame_id, else ~target_frame, else the cloud's.
-  const std::string& scan_frame(const sensor_msgs::PointCloud2& message) const {
+  /// The scan's frame: ~output_frame_id; else, with ~target_frame, that
+  /// frame when the sensor is over its origin, or `<cloud frame>_footprint`
+  /// (broadcast on tf) when it is not; else the cloud's frame.
+  const std::string& scan_frame(const sensor_msgs::PointCloud2& message) {
     if (!config_.output_frame_id.empty()) return config_.output_frame_id;
-    return tf_ ? tf_->target_frame() : message.header.frame_id;
+    if (!tf_) return message.header.frame_id;
+    if (!broadcast_scan_frame()) return tf_->target_frame();
+    // Named once per sensor frame, not per cloud.
+    if (footprint_source_ != message.header.frame_id) {
+      footprint_source_ = message.header.frame_id;
+      footprint_frame_ = footprint_source_ + "_footprint";
+    }
+    return footprint_frame_;
+  }
+
+  /// PFF measures ranges from the floor under the sensor (its stair rule
+  /// follows the sensor's rays), not from target_frame's origin: a sensor
+  /// off that origin needs a frame of its own, which the node broadcasts.
+  bool broadcast_scan_frame() const {
+    const Eigen::Vector3d t = T_base_sensor_.translation();
+    return config_.publish_scan_frame && std::hypot(t.x(), t.y()) > kFootprintToleranceM;
   }
 
   /// Looks up the cloud's pose in ~target_frame and hands it to the filter
@@ -157,12 +182,17 @@ class CloudToScanNode {
     converter_.set_T_base_sensor(*T);
     T_base_sensor_ = *T;
     const Eigen::Vector3d t = T->translation();
-    if (config_.output_frame_id.empty() && std::hypot(t.x(), t.y()) > kFootprintToleranceM) {
-      // PFF measures ranges from the floor under the sensor (its stair
-      // rule follows the sensor's rays), not from target_frame's origin.
+    if (std::hypot(t.x(), t.y()) <= kFootprintToleranceM) return true;
+    if (broadcast_scan_frame()) {
+      ROS_INFO_THROTTLE(10.0, "pff_node: the sensor (frame '%s') is %.3f m, %.3f m from target_frame '%s''s origin: "
+                        "the scans are in frame '%s', the floor under the sensor, broadcast on tf",
+                        message.header.frame_id.c_str(), t.x(), t.y(), tf_->target_frame().c_str(),
+                        scan_frame(message).c_str());
+    } else if (config_.output_frame_id.empty()) {
       ROS_WARN_THROTTLE(10.0, "pff_node: the sensor (frame '%s') is %.3f m, %.3f m from target_frame '%s''s origin; "
                         "the scan's ranges are measured from the floor under the sensor: publish that frame (a "
-                        "static transform from '%s' with translation %.3f %.3f 0) and name it in ~output_frame_id",
+                        "static transform from '%s' with translation %.3f %.3f 0) and name it in ~output_frame_id, "
+                        "or set ~publish_scan_frame",
                         message.header.frame_id.c_str(), t.x(), t.y(), tf_->target_frame().c_str(),
                         tf_->target_frame().c_str(), t.x(), t.y());
     }
@@ -176,6 +206,7 @@ class CloudToScanNode {
   std::unique_ptr<travkit_ros::TfSensorPose> tf_;  ///< with ~target_frame only
   travkit::Pose3d T_base_sensor_;                   ///< the pose the filter has
   std::string tf_error_;
+  std::string footprint_source_, footprint_frame_;  ///< the cloud frame and its scan frame's name
   std::optional<travkit::ros::ImuSample> imu_;
   travkit_ros::StatsTopic stats_;
   sensor_msgs::LaserScan out_;

@@ -13,8 +13,10 @@
 #include "travkit/core/pose.hpp"
 
 #if TRAVKIT_ROS_HAVE_TF2
+#include <geometry_msgs/TransformStamped.h>
 #include <tf2/exceptions.h>
 #include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 #endif
 
@@ -47,11 +49,26 @@ class TfSensorPose {
     }
   }
 
+  /// Broadcasts `child` at (x, y, 0) in the target frame, axes aligned, at
+  /// `stamp`: the frame of a scan whose origin is the floor under a sensor
+  /// that tf placed off the target frame's origin.
+  void broadcast_offset_frame(const std::string& child, double x, double y, const ::ros::Time& stamp) {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp;
+    t.header.frame_id = target_frame_;
+    t.child_frame_id = child;
+    t.transform.translation.x = x;
+    t.transform.translation.y = y;
+    t.transform.rotation.w = 1.0;
+    broadcaster_.sendTransform(t);
+  }
+
  private:
   std::string target_frame_;
   ::ros::Duration timeout_;
   tf2_ros::Buffer buffer_;
   tf2_ros::TransformListener listener_;
+  tf2_ros::TransformBroadcaster broadcaster_;
 };
 #else
 inline constexpr bool kHaveTf2 = false;
@@ -65,6 +82,7 @@ class TfSensorPose {
     error = "built without tf2_ros";
     return std::nullopt;
   }
+  void broadcast_offset_frame(const std::string&, double, double, const ::ros::Time&) {}
 
  private:
   std::string target_frame_;

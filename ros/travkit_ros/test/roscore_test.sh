@@ -175,9 +175,10 @@ if [ "$TRAVKIT_ROS_TF2" = 1 ]; then
     echo "roscore_test: FAIL: the tf node did not report the cloud it had no transform for"; status=1
   fi
   # The sensor is 0.12 m, -0.05 m off base_link's origin: the scan's origin
-  # is under the sensor, and the node says so.
-  if ! grep -q "is 0.120 m, -0.050 m from target_frame 'base_link''s origin" "$scratch/tf_node.log"; then
-    echo "roscore_test: FAIL: the tf node did not warn about the sensor's offset from base_link"; status=1
+  # is under the sensor, in a frame the node broadcasts, and it says so.
+  if ! grep -q "is 0.120 m, -0.050 m from target_frame 'base_link''s origin: the scans are in frame 'velodyne_footprint'" \
+      "$scratch/tf_node.log"; then
+    echo "roscore_test: FAIL: the tf node did not report the scan frame for the sensor's offset from base_link"; status=1
   fi
 fi
 if [ -n "$floor_reference" ]; then

@@ -135,6 +135,43 @@ def check_stats(name, collector, expected, failures, count_range):
              " ".join("%.3f" % line["latency_ms"] for line in lines[:5]) + (" ..." if len(lines) > 5 else "")))
 
 
+FOOTPRINT_FRAME = "velodyne_footprint"
+
+
+class FootprintCollector:
+    """The node's base_link -> velodyne_footprint transforms on /tf, by stamp."""
+
+    def __init__(self):
+        from tf2_msgs.msg import TFMessage
+        self.lock = threading.Lock()
+        self.by_stamp = {}
+        self.subscriber = rospy.Subscriber("/tf", TFMessage, self.on_message, queue_size=100)
+
+    def on_message(self, msg):
+        with self.lock:
+            for t in msg.transforms:
+                if t.child_frame_id == FOOTPRINT_FRAME:
+                    self.by_stamp[t.header.stamp.to_nsec()] = t
+
+    def check(self, stamps, failures):
+        """One transform per scan, at the sensor's x, y in base_link, z 0, no turn."""
+        with self.lock:
+            found = [self.by_stamp.get(s.to_nsec()) for s in stamps]
+        for stamp, t in zip(stamps, found):
+            if t is None:
+                failures.append("tf: no %s transform on /tf at %s" % (FOOTPRINT_FRAME, stamp))
+                continue
+            v, q = t.transform.translation, t.transform.rotation
+            if t.header.frame_id != "base_link" or abs(v.x - TF_TRANSLATION[0]) > 1e-9 or \
+                    abs(v.y - TF_TRANSLATION[1]) > 1e-9 or v.z != 0.0 or (q.x, q.y, q.z, q.w) != (0.0, 0.0, 0.0, 1.0):
+                failures.append("tf: %s at %s is %s -> (%r, %r, %r), rotation (%r, %r, %r, %r); expected base_link -> "
+                                "(%r, %r, 0), no rotation" % (FOOTPRINT_FRAME, stamp, t.header.frame_id, v.x, v.y, v.z,
+                                                              q.x, q.y, q.z, q.w, TF_TRANSLATION[0], TF_TRANSLATION[1]))
+                return
+        print("tf: %d %s transforms on /tf, base_link -> (%.3f, %.3f, 0)"
+              % (sum(t is not None for t in found), FOOTPRINT_FRAME, TF_TRANSLATION[0], TF_TRANSLATION[1]))
+
+
 def static_transform():
     from tf2_msgs.msg import TFMessage
     t = TransformStamped()
@@ -219,6 +256,7 @@ def main():
     if args.tf:
         from tf2_msgs.msg import TFMessage
         tf_scans = Collector("/tf_scan", LaserScan)
+        footprints = FootprintCollector()
         tf_pub = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
         tf_pub.publish(tf_message)
         waited += [tf_scans.subscriber, tf_pub]  # tf_pub: the tf node's listener
@@ -264,7 +302,10 @@ def main():
     # --- pff_node with ~target_frame base_link: the scan of the pose tf
     # gives, in base_link; nothing for the cloud from an unknown frame.
     if args.tf:
-        check_scans("tf", tf_scans, tf_stamps, expected_tf, "base_link", failures, (0.05, 30.0), 300)
+        # The sensor is 0.12 m, -0.05 m off base_link: the scans are in the
+        # frame of the floor under it, which the node broadcasts on tf.
+        check_scans("tf", tf_scans, tf_stamps, expected_tf, FOOTPRINT_FRAME, failures, (0.05, 30.0), 300)
+        footprints.check(tf_stamps, failures)
         if tf_scans.get(rospy.Time(7000, 0)) is not None:
             failures.append("tf: a scan was published for a cloud whose frame tf does not know")
         else:
