@@ -146,11 +146,14 @@ struct Table4Result {
                                "' (only office and stairs)");
 }
 
-namespace detail {
-
-inline Table4Map score(std::string sensor, std::optional<int> h_r_cm, mapping::OccupancyGrid map,
-                       mapping::OccupancyGrid truth, const Eigen::Vector2d& start, const Table4Options& options,
-                       mapping::TraversableAreaSolver& solver) {
+/// Table IV's measures of one map against its truth (same geometry): the
+/// traversable area of each from `start` with options.robot_radius_m, the
+/// cells a robot of options.region_radius_m reaches on the map, and the
+/// part of those the truth calls blocked. Used by run_table4 and by the
+/// other experiments scored the same way (building_floors.hpp).
+[[nodiscard]] inline Table4Map score_table4_map(std::string sensor, std::optional<int> h_r_cm, mapping::OccupancyGrid map,
+                                                mapping::OccupancyGrid truth, const Eigen::Vector2d& start,
+                                                const Table4Options& options, mapping::TraversableAreaSolver& solver) {
   Table4Map m{std::move(sensor), h_r_cm, std::move(map), std::move(truth), 0.0, 0.0, 0.0, {}, 0.0};
   m.ground_truth_m2 = solver.solve(m.truth, start, options.robot_radius_m).area_m2;
   m.traversable_m2 = solver.solve(m.map, start, options.robot_radius_m).area_m2;
@@ -164,8 +167,6 @@ inline Table4Map score(std::string sensor, std::optional<int> h_r_cm, mapping::O
   m.wrongly_traversable_m2 = double(wrong) * m.map.resolution() * m.map.resolution();
   return m;
 }
-
-}  // namespace detail
 
 /// Runs the experiment on `scene` (office or stairs):
 /// - the robot drives table4_route(scene), scanning every scan_spacing_m;
@@ -279,13 +280,13 @@ inline Table4Map score(std::string sensor, std::optional<int> h_r_cm, mapping::O
     sim::fill_ground_truth(scene.scene, scene.area, band, truth);
     return truth;
   };
-  result.maps.push_back(detail::score("2d", std::nullopt, std::move(map_2d), truth_for(double(options.lidar2d_height_m)),
-                                      start, options, solver));
+  result.maps.push_back(score_table4_map("2d", std::nullopt, std::move(map_2d),
+                                          truth_for(double(options.lidar2d_height_m)), start, options, solver));
   const double area_2d = result.maps.front().traversable_m2;
   for (std::size_t k = 0; k < filters.size(); ++k) {
     const double h_r = double(options.robot_heights_m[k]);
-    Table4Map m = detail::score("pff", static_cast<int>(std::lround(h_r * 100.0)), std::move(pff_maps[k]),
-                                truth_for(h_r), start, options, solver);
+    Table4Map m = score_table4_map("pff", static_cast<int>(std::lround(h_r * 100.0)), std::move(pff_maps[k]),
+                                   truth_for(h_r), start, options, solver);
     m.diff_vs_2d_pct = area_2d > 0.0 ? (area_2d - m.traversable_m2) / area_2d * 100.0 : 0.0;
     result.maps.push_back(std::move(m));
   }
