@@ -80,6 +80,8 @@ travkit_cli_test(cli_stepper_slice_outside_room EXIT 2
                  COMMAND stepper_slice --out stepper --x 100)
 travkit_cli_test(cli_table4_zero_resolution EXIT 2 STDERR "^table4: --resolution: '0' must be in"
                  COMMAND table4 --out table4 --resolution 0)
+travkit_cli_test(cli_building_floors_zero_steps EXIT 2 STDERR "^building_floors: --steps: '0' must be a whole number"
+                 COMMAND building_floors --out building --steps 0)
 
 # ---------------------------------------------------------------- malformed KITTI files: exit 2
 travkit_cli_test(cli_pff_scan_bin_size EXIT 2

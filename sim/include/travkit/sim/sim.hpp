@@ -2,7 +2,11 @@
 // Umbrella header of travkit's simulator: rays, primitives and scenes, the
 // ready scenes of papers 000 and 003, range noise, and the simulated
 // VLP-16, depth camera, 2D LiDAR and stepper-motor LiDAR that cast into them,
-// and the auto-mapping loop of paper 003 run in those scenes with its scoring.
+// the auto-mapping loop of paper 003 run in those scenes with its scoring,
+// and a building of several floors with a walk through it.
+#include "travkit/sim/building.hpp"
+#include "travkit/sim/building_plan.hpp"
+#include "travkit/sim/building_route.hpp"
 #include "travkit/sim/depth_camera_sim.hpp"
 #include "travkit/sim/exploration/exploration_scoring.hpp"
 #include "travkit/sim/exploration/sim_exploration_config.hpp"
