@@ -29,6 +29,7 @@
 #include "travkit/localization/motion_model_params.hpp"
 #include "travkit/localization/multi_floor_amcl.hpp"
 #include "travkit/localization/multi_floor_amcl_params.hpp"
+#include "travkit/localization/particle_clusters.hpp"
 #include "travkit/localization/particle_kld.hpp"
 #include "travkit/localization/particle_resampling.hpp"
 #include "travkit/localization/particle_rng.hpp"
