@@ -14,4 +14,6 @@
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
+  <!-- optional: pff_node's ~target_frame; the nodes build without it -->
+  <depend>tf2_ros</depend>
 </package>
