@@ -301,19 +301,25 @@ TEST_CASE("MultiFloorAmcl switches to floor 1's map at the stairs' landing and t
     // Floor 0: the tracking of test_amcl.cpp.
     REQUIRE(trip.floor0.rms_m <= 0.10);
     REQUIRE(trip.floor0.rms_deg <= 3.0);
-    // The switch, at the stairs (link 1, not the lift), moved on by the 1.5 m walked since the landing.
+    // The switch, at the stairs (link 1, not the lift), started at the
+    // landing and caught up through the scans of the 1.5 m walked since.
     REQUIRE(loc.current_floor() == 1);
     REQUIRE(loc.status().phase == FloorPhase::kOnFloor);
     REQUIRE(loc.status().floor == 1);
     REQUIRE(loc.status().entry == FloorEntry::kAtLink);
     REQUIRE(loc.status().link == std::size_t(1));
     REQUIRE(loc.stats().inits_at_link == 1);
-    REQUIRE(loc.stats().arrivals_moved_by_odometry == 1);
+    REQUIRE(loc.stats().arrivals_replayed == 1);
+    REQUIRE(loc.stats().scans_replayed == kWalkBeforeEvent);  // the landing's scan and the 14 after it
+    REQUIRE(loc.stats().arrivals_moved_by_odometry == 0);
     REQUIRE(loc.stats().scans_between_floors == 20 + kWalkBeforeEvent - 1);
     REQUIRE(loc.stats().floor_maps_built == 2);
-    // Floor 1: within 0.2 m and 5 deg from its first update on (1.5 m past
-    // the landing), and the tracking of test_amcl.cpp over all its updates.
-    REQUIRE(trip.floor1.good_since_m == Approx(0.1 * kWalkBeforeEvent));
+    // Floor 1: within 0.2 m and 5 deg from its first update after the event
+    // on (1.5 m past the landing; the replay left the filter at the scan
+    // before the event, so that update comes at most one motion threshold,
+    // 0.2 m, later), and the tracking of test_amcl.cpp over all its updates.
+    REQUIRE(trip.floor1.good_since_m >= 0.1 * kWalkBeforeEvent - 1e-9);
+    REQUIRE(trip.floor1.good_since_m <= 0.1 * kWalkBeforeEvent + 0.2 + 1e-9);
     REQUIRE(trip.floor1.updates > 100);
     REQUIRE(trip.floor1.rms_m <= 0.10);
     REQUIRE(trip.floor1.rms_deg <= 3.0);
@@ -334,6 +340,27 @@ TEST_CASE("MultiFloorAmcl that is not told of the climb is lost on floor 1", "[l
     REQUIRE(trip.floor0.rms_m <= 0.10);
     REQUIRE(loc.current_floor() == 0);
     REQUIRE(trip.floor1.rms_m > 0.10);
+  }
+}
+
+TEST_CASE("MultiFloorAmcl without replay moves the link's end on by the odometry since the landing",
+          "[localization][amcl][floors]") {
+  const FloorMapSet maps = building(true);
+  MultiFloorAmclParams params;
+  params.max_replay_scans = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Localiser loc(maps, amcl_params(2000), params, seed);
+    loc.initialize(0, floor0_route(maps.find_floor(0)->grid).front(), kStartCovariance);
+    const Trip trip = drive(loc, maps, true, seed);
+    print("floor 1", trip.floor1);
+    INFO("seed " << seed);
+    REQUIRE(loc.status().entry == FloorEntry::kAtLink);
+    REQUIRE(loc.stats().arrivals_moved_by_odometry == 1);
+    REQUIRE(loc.stats().arrivals_replayed == 0);
+    REQUIRE(loc.stats().scans_replayed == 0);
+    // 1.5 m of dead reckoning is well inside the arrival's spread.
+    REQUIRE(trip.floor1.rms_m <= 0.10);
+    REQUIRE(trip.floor1.rms_deg <= 3.0);
   }
 }
 

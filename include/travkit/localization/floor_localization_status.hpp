@@ -51,7 +51,9 @@ struct MultiFloorAmclStats {
   std::size_t transitions = 0;              ///< changes of floor taken (events and estimates without one)
   std::size_t inits_at_link = 0;            ///< arrivals started at a link's end (FloorEntry::kAtLink)
   std::size_t inits_global = 0;             ///< arrivals started globally (FloorEntry::kGlobalNoLink)
-  std::size_t arrivals_moved_by_odometry = 0;  ///< link arrivals moved on by the odometry since t_end_s
+  std::size_t arrivals_moved_by_odometry = 0;  ///< link arrivals moved on by the odometry since t_end_s (no replay)
+  std::size_t arrivals_replayed = 0;  ///< link arrivals started at t_end_s and caught up by replaying the scans since
+  std::size_t scans_replayed = 0;     ///< scans between floors replayed through an arrival's filter
   std::size_t arrivals_without_map = 0;     ///< arrivals on a floor without a usable map (FloorPhase::kNoMap)
   std::size_t transitions_after_gap = 0;    ///< after_gap or ended_by_gap: the way is unknown, started globally
   std::size_t transitions_from_other_floor = 0;  ///< from_floor was not the floor the filter was on: started globally

@@ -3,12 +3,14 @@
 // floor events of the barometric floor estimator switching between them,
 // and each arrival started around the end of the link the robot came
 // through (or globally on the new floor when no link is known).
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <random>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -149,6 +151,7 @@ class BasicMultiFloorAmcl {
           (odometry_.empty() || scan.stamp > last_odometry_stamp_)) {
         odometry_.push(scan.stamp, odometry);
         last_odometry_stamp_ = scan.stamp;
+        keep_for_replay(odometry, scan, T_base_sensor);
       }
       note_odometry(odometry);
       return false;
@@ -223,6 +226,7 @@ class BasicMultiFloorAmcl {
     estimate_odometry_ = last_odometry_;  // the particles are where the robot is now
     status_ = {phase_, floor, entry, link, 0, AmclStatus::kNotInitialized, current_->state()};
     odometry_.clear();
+    clear_replay();
   }
 
   void leave_floor() {
@@ -233,6 +237,7 @@ class BasicMultiFloorAmcl {
     phase_ = FloorPhase::kBetweenFloors;
     status_ = {phase_, floor_, FloorEntry::kNone, std::nullopt, 0, status_.amcl, LocalizationState::kNotInitialized};
     odometry_.clear();
+    clear_replay();
   }
 
   void on_floor(int floor) {
@@ -260,18 +265,22 @@ class BasicMultiFloorAmcl {
       floor_ = floor;
       status_ = {phase_, floor, FloorEntry::kNone, std::nullopt, 0, status_.amcl, LocalizationState::kNotInitialized};
       odometry_.clear();
+      clear_replay();
       return;
     }
     if (link) {
-      Pose2 mean = link->arrival;
-      const std::optional<Pose2> then = odometry_.at(t_end_s, params_.max_odometry_age_s);
-      if (then && last_odometry_) {
-        mean = mean * (then->inverse() * *last_odometry_);
-        ++stats_.arrivals_moved_by_odometry;
-      }
       const double xy = params_.link_std_xy_m * params_.link_std_xy_m;
       const double yaw = params_.link_std_yaw_rad * params_.link_std_yaw_rad;
-      filter->initialize(mean, Eigen::Vector3d(xy, xy, yaw).asDiagonal());
+      const Eigen::Matrix3d spread = Eigen::Vector3d(xy, xy, yaw).asDiagonal();
+      if (!replay_from(*filter, link->arrival, spread, t_end_s)) {
+        Pose2 mean = link->arrival;
+        const std::optional<Pose2> then = odometry_.at(t_end_s, params_.max_odometry_age_s);
+        if (then && last_odometry_) {
+          mean = mean * (then->inverse() * *last_odometry_);
+          ++stats_.arrivals_moved_by_odometry;
+        }
+        filter->initialize(mean, spread);
+      }
       ++stats_.inits_at_link;
       enter(floor, FloorEntry::kAtLink, link->link);
     } else {
@@ -282,6 +291,45 @@ class BasicMultiFloorAmcl {
   }
 
   void note_odometry(const Pose2& odometry) noexcept { last_odometry_ = odometry; }
+
+  /// One scan between floors into the replay ring (the oldest overwritten).
+  void keep_for_replay(const Pose2& odometry, const LaserScan& scan, const Pose2& T_base_sensor) {
+    const std::size_t capacity = params_.max_replay_scans;
+    if (capacity == 0) return;
+    if (replay_.size() < capacity) replay_.emplace_back();
+    ReplayScan& slot = replay_[(replay_first_ + replay_count_) % replay_.size()];
+    slot.odometry = odometry;
+    slot.T_base_sensor = T_base_sensor;
+    slot.scan = scan;  // reuses the slot's buffers once it has held a scan
+    if (replay_count_ < replay_.size()) {
+      ++replay_count_;
+    } else {
+      replay_first_ = (replay_first_ + 1) % replay_.size();  // full: the oldest goes
+    }
+  }
+
+  /// Starts `filter` around `arrival` (the pose at t_end_s) and replays the
+  /// scans kept since t_end_s through it, so it has tracked the walk since
+  /// the landing with the new floor's map by the time the event came.
+  /// False, with the filter untouched, when none was kept from then on.
+  bool replay_from(Filter& filter, const Pose2& arrival, const Eigen::Matrix3d& spread, double t_end_s) {
+    std::size_t first = 0;
+    while (first < replay_count_ && !(replay_at(first).scan.stamp >= t_end_s)) ++first;
+    const bool usable = first < replay_count_ &&
+                        replay_at(first).scan.stamp - t_end_s <= std::max(params_.max_odometry_age_s, 0.0) + 1.0;
+    if (!usable) return false;
+    filter.initialize(arrival, spread);  // the first replayed odometry is the particles' reference
+    for (std::size_t k = first; k < replay_count_; ++k) {
+      const ReplayScan& r = replay_at(k);
+      filter.update(r.odometry, r.scan, r.T_base_sensor);
+    }
+    stats_.scans_replayed += replay_count_ - first;
+    ++stats_.arrivals_replayed;
+    return true;
+  }
+
+  const auto& replay_at(std::size_t k) const noexcept { return replay_[(replay_first_ + k) % replay_.size()]; }
+  void clear_replay() noexcept { replay_first_ = replay_count_ = 0; }
 
   const FloorMaps& maps_;
   AmclParams amcl_;
@@ -297,6 +345,13 @@ class BasicMultiFloorAmcl {
   Pose2 left_from_;                         ///< pose() when the robot left its floor
   mapping::PoseHistory odometry_;           ///< odometry by scan stamp, between floors
   double last_odometry_stamp_ = 0.0;
+  /// Scans between floors, for replay_from(): a ring of max_replay_scans.
+  struct ReplayScan {
+    Pose2 odometry, T_base_sensor;
+    LaserScan scan;
+  };
+  std::vector<ReplayScan> replay_;
+  std::size_t replay_first_ = 0, replay_count_ = 0;
   FloorLocalizationStatus status_;
   FloorLocalizationStatus status_before_;  ///< status_ when the robot left its floor
   MultiFloorAmclStats stats_;

@@ -30,6 +30,14 @@ struct MultiFloorAmclParams {
   double odometry_history_s = 300.0;
   /// Most odometry poses kept between floors, >= 1.
   std::size_t max_odometry_poses = 20000;
+  /// Most scans (with their odometry) kept between floors, to be replayed
+  /// through the new floor's filter from the link's arrival end on: the
+  /// estimator reports stairs up to 40 s after the landing, and a walk that
+  /// long on dead reckoning alone can end metres off, beyond what the
+  /// arrival's spread covers. 0 = no replay (the arrival end is moved on by
+  /// the odometry alone). 400 holds 40 s of a 10 Hz scanner; the scans'
+  /// buffers are reused, so nothing is allocated once they are filled.
+  std::size_t max_replay_scans = 400;
 
   /// \throw travkit::Error naming the first field out of range.
   void validate() const {
