@@ -61,7 +61,7 @@ struct TransitionCheck {
   std::optional<std::size_t> report;
   bool kind_ok = false;  ///< the report says stairs or elevator as the truth does
   /// [m] the trip placed as FloorMapSet places it (the pose at the report's
-  /// t_start_s and t_end_s) against truth.from_xy and truth.to_xy.
+  /// t_departure_s and t_arrival_s) against truth.from_xy and truth.to_xy.
   double trip_from_error_m = std::numeric_limits<double>::infinity();
   double trip_to_error_m = std::numeric_limits<double>::infinity();
   /// Index in FloorMapSet::links(): of the truth's kind between the floor ids
@@ -193,8 +193,8 @@ struct TransitionCheck {
       if (e.t_end_s < t.t_start_s - 10.0 || e.t_start_s > t.t_end_s + 60.0) continue;
       c.report = k;
       c.kind_ok = e.kind == kind;
-      c.trip_from_error_m = error(route.pose_at(e.t_start_s), t.from_xy);
-      c.trip_to_error_m = error(route.pose_at(e.t_end_s), t.to_xy);
+      c.trip_from_error_m = error(route.pose_at(e.t_departure_s.value_or(e.t_start_s)), t.from_xy);
+      c.trip_to_error_m = error(route.pose_at(e.t_arrival_s.value_or(e.t_end_s)), t.to_xy);
     }
     for (std::size_t k = 0; k < maps.links().size(); ++k) {
       const mapping::FloorLink& l = maps.links()[k];

@@ -127,11 +127,12 @@ TEST_CASE("building floors: every change of floor reported between the right lev
       CHECK(c.trip_from_error_m < 0.1);
       CHECK(c.trip_to_error_m < 0.1);
     } else {
-      // The estimator's t_start is the last sample whose 0.1 Hz low-passed
-      // pressure was within the level's band: 1.3 to 3.6 s into the climb,
-      // 0.7 to 1.2 m up the flight (measured 0.66-1.13 m).
-      CHECK(c.trip_from_error_m > 0.4);
-      CHECK(c.trip_from_error_m < 1.5);
+      // Placed at t_departure_s and t_arrival_s, the low-pass's lags undone
+      // (at t_start_s the trips started 0.66-1.13 m up the flight, and one
+      // in ten ended 3-4 m out in the corridor, seeds 1-3). Measured at
+      // most 0.53 m at the start and 0.68 m at the end (seeds 1-3).
+      CHECK(c.trip_from_error_m < 1.0);
+      CHECK(c.trip_to_error_m < 1.0);
     }
   }
 }
@@ -149,14 +150,13 @@ TEST_CASE("building floors: the links lie at the stairs and the lift, within 1 m
                                                                    << c.link_from_error_m << " and "
                                                                    << c.link_to_error_m << " m off");
     REQUIRE(c.link.has_value());
-    // Measured at most 1.005 m (seed 1: the 0-1 stairs link's end on level
-    // 0 is the mean of two climbs' late starts); the lift's 0.
-    CHECK(c.link_from_error_m < 1.05);
-    CHECK(c.link_to_error_m < 1.05);
+    // Measured at most 0.25, 0.42 and 0.32 m (seeds 1-3); the lift's 0.
+    CHECK(c.link_from_error_m < 1.0);
+    CHECK(c.link_to_error_m < 1.0);
   }
   CHECK(ways.size() == 6);
-  // Every link of two or more trips is one of those ways at its places.
-  std::size_t single_misplaced = 0;
+  // Every link is one of those ways at its places.
+  std::size_t misplaced = 0;
   for (std::size_t k = 0; k < f.run.maps.links().size(); ++k) {
     const travkit::mapping::FloorLink& l = f.run.maps.links()[k];
     const int a = f.levels.at(l.floor_a), b = f.levels.at(l.floor_b);
@@ -164,16 +164,12 @@ TEST_CASE("building floors: the links lie at the stairs and the lift, within 1 m
     const auto places = travkit::sim::transition_places(kind, a, b);
     const double error = std::max(planar(l.pose_a, places.first), planar(l.pose_b, places.second));
     INFO("link " << k << " levels " << a << " - " << b << ", " << l.traversals << " trips, " << error << " m off");
-    if (l.traversals >= 2) {
-      CHECK(error < 1.05);
-    } else if (error > 1.05) {
-      ++single_misplaced;
-    }
+    CHECK(error < 1.0);
+    misplaced += error < 1.0 ? 0 : 1;
   }
-  // Known limit (seed 1): one stairs trip (level 1 to 0 at 487 s) has its
-  // end 4.3 m out in the corridor: the estimator's plateau, and so its
-  // t_end_s, began 12.5 s after the walker reached the floor (at 0.55 m/s),
-  // so the trip made a link of its own. Seeds 2 and 3 show one such trip each.
-  CHECK(single_misplaced <= 1);
-  CHECK(f.run.maps.links().size() <= ways.size() + single_misplaced);
+  // A late plateau (seed 1: level 1 to 0 at 487 s, whose t_end_s came 12.5 s
+  // after the walker reached the floor) no longer makes a trip a link of its
+  // own in the corridor: the arrival is dated where the low-pass settled.
+  CHECK(misplaced == 0);
+  CHECK(f.run.maps.links().size() == ways.size());
 }

@@ -335,3 +335,53 @@ TEST_CASE("FloorMapSet::finish takes the estimator's last, tentative transition"
   FloorMapSet empty(small_params());
   CHECK_THROWS_AS(empty.finish(last), travkit::Error);
 }
+
+TEST_CASE("FloorMapSet: a link's ends are the poses at t_departure_s and t_arrival_s, else t_start_s and t_end_s",
+          "[mapping][floor_map_set]") {
+  const Pose2 walk{0.0, 0.0, 0.0}, foot{2.0, 0.0, 0.0}, up{3.0, 0.0, 0.0}, head{4.0, 0.0, 0.0}, on{6.0, 0.0, 0.0};
+  // The walker reaches the foot at 1 s and leaves it at once; the estimator
+  // saw the band left at 3 s, the plateau start at 8 s; the head is reached at 6 s.
+  const auto feed = [&](FloorMapSet& set, double departure, double arrival_s) {
+    set.update(0.0, on_floor(0), walk);
+    set.update(1.0, on_floor(0), foot);
+    for (int k = 2; k <= 5; ++k) set.update(k, on_floor(0), up);
+    set.update(6.0, on_stairs(), head);
+    for (int k = 7; k <= 9; ++k) set.update(k, on_stairs(), on);
+    FloorEstimate e = arrival(0, 1, 3.0, 8.0, 3.5);
+    e.transition->t_departure_s = departure;
+    e.transition->t_arrival_s = arrival_s;
+    set.update(10.0, e, on);
+  };
+  FloorMapSet set(small_params());
+  feed(set, 1.2, 6.5);
+  REQUIRE(set.links().size() == 1);
+  CHECK(set.links()[0].pose_a.x == foot.x);
+  CHECK(set.links()[0].pose_b.x == head.x);
+
+  // Without the instants: the poses at t_start_s and t_end_s.
+  FloorMapSet plain(small_params());
+  plain.update(0.0, on_floor(0), walk);
+  plain.update(3.0, on_floor(0), up);
+  plain.update(8.0, on_stairs(), on);
+  plain.update(10.0, arrival(0, 1, 3.0, 8.0, 3.5), on);
+  REQUIRE(plain.links().size() == 1);
+  CHECK(plain.links()[0].pose_a.x == up.x);
+  CHECK(plain.links()[0].pose_b.x == on.x);
+
+  // No pose within max_pose_age_s before the instant: the sample's.
+  FloorMapSetParams p = small_params();
+  p.max_pose_age_s = 0.1;
+  FloorMapSet sparse(p);
+  feed(sparse, 1.2, 6.5);
+  REQUIRE(sparse.links().size() == 1);
+  CHECK(sparse.links()[0].pose_a.x == up.x);  // at t_start_s = 3
+  CHECK(sparse.links()[0].pose_b.x == on.x);  // at t_end_s = 8
+
+  // Instants out of order are refused.
+  FloorMapSet bad(small_params());
+  bad.update(0.0, on_floor(0), walk);
+  FloorEstimate e = arrival(0, 1, 3.0, 8.0, 3.5);
+  e.transition->t_departure_s = 5.0;
+  e.transition->t_arrival_s = 4.0;
+  CHECK_THROWS_WITH(bad.update(10.0, e, on), Catch::Contains("t_departure_s"));
+}

@@ -2,15 +2,18 @@
 // tests/data/README.md): a stair racer's 33 climbs of 42 floors, each with
 // an elevator ride back down, and a phone's elevator ride from floor 1 to
 // 11. The planar pose is synthetic: it walks a loop on each floor and, while
-// the estimator says a change of floor is under way (from its t_start_s to
-// its t_end_s, known from a first pass over the log), it is on a flight of
-// stairs or in an elevator at fixed places. So the links must come out at
-// those places, and the heights as the estimator measured them.
+// the estimator says the height was changing (from its t_departure_s to its
+// t_arrival_s, known from a first pass over the log, where FloorMapSet
+// places a link's ends), it is on a flight of stairs or in an elevator at
+// fixed places (from a sample before), and it waits at the stairs' head or
+// in the car until the estimator's t_end_s. So the links must come out at those places, and the
+// heights as the estimator measured them.
 #include "travkit/floors/barometric_floor_estimator.hpp"
 #include "travkit/mapping/floor_map_set.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -54,10 +57,15 @@ const Pose2 kStairsHigh{4.0, 3.0, 0.0};  // where it reaches the upper one, 2 m 
 const Pose2 kElevator{-5.0, 8.0, 1.0};
 
 Pose2 synthetic_pose(double t_s, const std::vector<FloorTransition>& events) {
+  // The set takes the pose of the newest sample at or before an instant,
+  // and the phone samples once a second: the walker stands at the stairs'
+  // foot or in the car from 1.5 s before the departure.
+  constexpr double kLeadS = 1.5;
   for (const FloorTransition& e : events) {
-    if (t_s < e.t_start_s || t_s > e.t_end_s) continue;
+    const double t0 = *e.t_departure_s, t1 = *e.t_arrival_s;
+    if (t_s < t0 - kLeadS || t_s > e.t_end_s) continue;
     if (e.kind == TransitionKind::kElevator) return kElevator;
-    const double f = e.t_end_s > e.t_start_s ? (t_s - e.t_start_s) / (e.t_end_s - e.t_start_s) : 1.0;
+    const double f = t1 > t0 ? std::clamp((t_s - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
     const Pose2& from = e.height_change_m > 0.0 ? kStairsLow : kStairsHigh;
     const Pose2& to = e.height_change_m > 0.0 ? kStairsHigh : kStairsLow;
     return {from.x + f * (to.x - from.x), from.y + f * (to.y - from.y), 0.0};

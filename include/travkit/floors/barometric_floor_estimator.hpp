@@ -9,13 +9,16 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "travkit/floors/floor_estimate.hpp"
 #include "travkit/floors/floor_estimator_params.hpp"
 #include "travkit/floors/floor_mixture.hpp"
 #include "travkit/floors/low_pass_filter.hpp"
 #include "travkit/floors/pressure_altitude.hpp"
+#include "travkit/floors/ramp_response.hpp"
 #include "travkit/floors/sample_guard.hpp"
+#include "travkit/floors/transition_history.hpp"
 #include "travkit/floors/windowed_variance.hpp"
 
 namespace travkit::floors {
@@ -29,7 +32,11 @@ namespace travkit::floors {
 /// departure_pa, whichever comes first. It ends on a plateau: the fast
 /// pressure held within a band for the stop time (short after a ride, longer
 /// after slow stairs). It is an elevator ride when its vertical speed says
-/// so, and weather when it was slower than any walker.
+/// so, and weather when it was slower than any walker. Its t_departure_s
+/// and t_arrival_s undo the filters' lags (the model is FloorTransition's):
+/// for that it keeps the low-passed samples of the transition in progress,
+/// at most 10 per second over the last 2 * stairs_stop_max_s (802 entries,
+/// 19 KB, by default), allocated by the constructor.
 class BarometricFloorEstimator {
  public:
   /// \throw travkit::Error when `params` fail validate().
@@ -37,7 +44,8 @@ class BarometricFloorEstimator {
       : params_((params.validate(), params)),
         guard_(params.max_gap_s, params.stuck_after_s, params.min_pressure_pa, params.max_pressure_pa),
         filter_(params.low_pass_cutoff_hz), fast_filter_(params.fast_cutoff_hz),
-        window_(params.window_s, params.window_capacity()), mixture_(params.max_floors) {}
+        window_(params.window_s, params.window_capacity()), mixture_(params.max_floors),
+        history_(history_capacity(params), kHistoryRateHz) {}
 
   /// Forgets everything: floors, drift, filter and counts.
   void reset() noexcept {
@@ -48,7 +56,7 @@ class BarometricFloorEstimator {
     floor_.reset();
     from_floor_.reset();
     drift_pa_ = drift_rate_pa_per_s_ = drift_ref_s_ = anchored_at_s_ = 0.0;
-    last_accepted_s_ = arrived_s_ = 0.0;
+    last_accepted_s_ = arrived_s_ = floor_arrival_s_ = 0.0;
     learning_ = gap_pending_ = drift_uncertain_ = false;
     has_sample_ = false;
     noise_samples_ = noise_outliers_in_row_ = 0;
@@ -147,6 +155,31 @@ class BarometricFloorEstimator {
       return count >= 2 && den > 0.0 ? (n * sum_tp - sum_t * (sum_pa - n * p0_pa)) / den : 0.0;
     }
   };
+
+  /// The first sample of the latest run of samples beyond a band around a
+  /// level (none while inside), with the band then.
+  struct BandExit {
+    std::optional<double> t_s;
+    double band_pa = 0.0;
+  };
+  static void track_exit(BandExit& exit, double t_s, double offset_pa, double band_pa) noexcept {
+    if (std::abs(offset_pa) <= band_pa) {
+      exit.t_s.reset();
+    } else if (!exit.t_s) {
+      exit.t_s = t_s;
+      exit.band_pa = band_pa;
+    }
+  }
+
+  /// What ended a transition: the plateau of the low-pass, the fast low-pass's (a ride), or a turn.
+  enum class Ending { kSlowPlateau, kFastPlateau, kTurn };
+
+  static constexpr double kHistoryRateHz = 10.0;  ///< [Hz] TransitionHistory's most entries per second
+  /// Entries for 2 * stairs_stop_max_s: the longest plateau that ends a
+  /// climb and as long again before it in which the settling may begin.
+  [[nodiscard]] static std::size_t history_capacity(const FloorEstimatorParams& p) noexcept {
+    return static_cast<std::size_t>(std::ceil(2.0 * p.stairs_stop_max_s * kHistoryRateHz)) + 2;
+  }
 
   /// The white-noise variance from each sample's distance to the line
   /// through its two neighbours: a climb or a weather ramp is a line, so
@@ -316,12 +349,14 @@ class BarometricFloorEstimator {
       case FloorState::kUnknown:
         // The first level (or the first after a gap) must hold for a window.
         track_plateau(plateau_, t_s, last_slow_pa_, band);
-        if (holds(plateau_, params_.window_s, band)) out.transition = arrive(plateau_, false);
+        if (holds(plateau_, params_.window_s, band)) out.transition = arrive(plateau_, false, Ending::kSlowPlateau);
         return;
       case FloorState::kOnFloor: {
         const double level = local_level_pa_;
         const double offset = last_slow_pa_ - level;
         if (std::abs(offset) <= band) last_on_level_s_ = t_s;
+        track_exit(slow_exit_, t_s, offset, band);
+        track_exit(fast_exit_, t_s, last_fast_pa_ - level, fast_band);
         const double variance = window_.variance() - params_.noise_margin * filtered_noise_pa2();
         const bool stairs_by_variance = variance > params_.stairs_variance_pa2 && t_s - arrived_s_ >= params_.min_floor_dwell_s &&
                                         window_.span_s() >= 0.8 * params_.window_s;
@@ -329,7 +364,7 @@ class BarometricFloorEstimator {
         const bool left_level = std::abs(offset) > departure_threshold_pa(band) ||
                                 std::abs(last_fast_pa_ - level) > departure_threshold_pa(fast_band);
         if (stairs_by_variance || left_level) {
-          start_transition(level);
+          start_transition(t_s, level);
         } else {
           update_floor(t_s, dt_s, filtered);
           track_local_level(t_s, dt_s);
@@ -337,6 +372,7 @@ class BarometricFloorEstimator {
         return;
       }
       case FloorState::kOnStairs: {
+        history_.push(t_s, last_slow_pa_, last_fast_pa_);
         peak_speed_pa_per_s_ = std::max(peak_speed_pa_per_s_, std::abs(speed_pa_per_s_));
         // A change of direction is an arrival at the turning point, however
         // short the stay: a logger that samples every 20 s may catch the
@@ -346,9 +382,11 @@ class BarometricFloorEstimator {
         const double turn_pa = std::max(threshold, params_.min_turn_height_m * gradient_pa_per_m());
         if (std::abs(reached) > turn_pa && reached * back < 0.0 && std::abs(back) > threshold) {
           const Plateau turn = single_sample(extreme_t_s_, extreme_pa_);
-          out.transition = arrive(turn, false);
-          start_transition(local_level_pa_);
+          out.transition = arrive(turn, false, Ending::kTurn);
+          start_transition(t_s, local_level_pa_);
         }
+        track_exit(slow_exit_, t_s, last_slow_pa_ - depart_pa_, band);
+        track_exit(fast_exit_, t_s, last_fast_pa_ - depart_pa_, fast_band);
         if (std::abs(last_slow_pa_ - depart_pa_) > std::abs(extreme_pa_ - depart_pa_)) {
           extreme_pa_ = last_slow_pa_;
           extreme_t_s_ = t_s;
@@ -361,16 +399,17 @@ class BarometricFloorEstimator {
         if (fast_plateau_.count >= 2 && fast_plateau_.held_s() >= params_.ride_stop_s &&
             std::abs(fast_plateau_.slope_pa_per_s()) <= stopped_pa_per_s &&
             is_ride(fast_plateau_.mean_pa())) {
-          out.transition = arrive(fast_plateau_, false);
+          out.transition = arrive(fast_plateau_, false, Ending::kFastPlateau);
         } else if (holds(plateau_, stop_time_s(plateau_), band)) {
-          out.transition = arrive(plateau_, false);
+          out.transition = arrive(plateau_, false, Ending::kSlowPlateau);
         }
         return;
       }
     }
   }
 
-  void start_transition(double level) noexcept {
+  /// From the floor's `level` [Pa], on the sample at `t_s`.
+  void start_transition(double t_s, double level) noexcept {
     state_ = FloorState::kOnStairs;
     from_floor_ = floor_;
     floor_.reset();
@@ -383,6 +422,8 @@ class BarometricFloorEstimator {
     longest_gap_s_ = 0.0;
     plateau_ = fast_plateau_ = {};
     learning_ = false;
+    history_.clear();
+    history_.push(t_s, last_slow_pa_, last_fast_pa_);
   }
 
   /// [Pa] the drift offset extrapolated to `t_s` with the tracked rate.
@@ -434,8 +475,12 @@ class BarometricFloorEstimator {
 
   /// The end of a transition (or of the warm-up) on the current plateau:
   /// BestFloor, else NewGM; too slow a change is drift instead.
-  std::optional<FloorTransition> arrive(const Plateau& plateau, bool tentative) noexcept {
+  std::optional<FloorTransition> arrive(const Plateau& plateau, bool tentative, Ending ending) noexcept {
     const double t_end = plateau.t0_s, level = plateau.mean_pa(), t_now = plateau.t_last_s;
+    // Dated before settle() forgets the transition; the next departure is
+    // clamped to this arrival.
+    const std::pair<double, double> instants = transition_instants(plateau, level, ending);
+    floor_arrival_s_ = from_floor_ ? instants.second : t_end;
     const double drift_now = drift_at(t_now);
     const double mean = level - drift_now;
     const double unanchored_s = t_now - anchored_at_s_;
@@ -498,6 +543,8 @@ class BarometricFloorEstimator {
     FloorTransition event;
     event.t_start_s = depart_t_s_;
     event.t_end_s = t_end;
+    event.t_departure_s = instants.first;
+    event.t_arrival_s = instants.second;
     event.from_floor = *from;
     event.to_floor = id;
     event.new_floor = is_new;
@@ -511,6 +558,40 @@ class BarometricFloorEstimator {
     event.longest_gap_s = longest_gap_s_;
     ++stats_.transitions;
     return event;
+  }
+
+  /// t_departure_s and t_arrival_s of the transition ending on `plateau` at
+  /// `level` [Pa], by the model of FloorTransition, with the filter and
+  /// band of the rule that ended it. The speed starts as the change over
+  /// t_end_s - t_start_s and is refined from the dated span: the delays
+  /// move the span by a few seconds, against tens for a climb, so the
+  /// steps contract and four are plenty.
+  [[nodiscard]] std::pair<double, double> transition_instants(const Plateau& plateau, double level,
+                                                              Ending ending) const noexcept {
+    const double t_start = depart_t_s_, t_end = plateau.t0_s;
+    if (gap_pending_ || state_ != FloorState::kOnStairs) return {t_start, t_end};
+    const bool fast = ending == Ending::kFastPlateau;
+    const LowPassFilter& f = fast ? fast_filter_ : filter_;
+    const double tau = f.time_constant_s(), band = band_of(f);
+    const BandExit& exit = fast ? fast_exit_ : slow_exit_;
+    std::optional<double> settled;
+    if (ending != Ending::kTurn) {
+      settled = history_.settled_at(fast ? TransitionHistory::Signal::kFast : TransitionHistory::Signal::kSlow, level,
+                                    band, plateau.t_last_s);
+    }
+    const double moved = std::abs(level - depart_pa_);
+    const double shortest = std::max(mean_dt_s_, 1e-3);  // no span is resolved below a sample
+    const double earliest = std::min(floor_arrival_s_, t_start);
+    double speed = moved / std::max(t_end - t_start, shortest);
+    double departure = t_start, arrival = t_end;
+    for (int k = 0; k < 4; ++k) {
+      if (exit.t_s) departure = std::clamp(*exit.t_s - ramp_exit_delay_s(tau, exit.band_pa, speed), earliest, t_start);
+      if (ending != Ending::kTurn) {
+        arrival = std::clamp(settled.value_or(t_end) - ramp_settle_delay_s(tau, band, speed), t_start, t_end);
+      }
+      speed = moved / std::max(arrival - departure, shortest);
+    }
+    return {departure, arrival};
   }
 
   /// On floor `id` from now on, at `level` [Pa], measured over `held_s`.
@@ -527,6 +608,7 @@ class BarometricFloorEstimator {
     floor_ = id;
     from_floor_.reset();
     arrived_s_ = last_on_level_s_ = t_s;
+    slow_exit_ = fast_exit_ = {};
     plateau_ = fast_plateau_ = {};
     gap_pending_ = false;
     learning_ = false;
@@ -538,7 +620,7 @@ class BarometricFloorEstimator {
     const bool between = state_ == FloorState::kOnStairs || (state_ == FloorState::kUnknown && from_floor_);
     if (!between || !has_sample_) return std::nullopt;
     const Plateau last = plateau_.count > 0 ? plateau_ : single_sample(last_accepted_s_, last_slow_pa_);
-    std::optional<FloorTransition> event = arrive(last, /*tentative=*/true);
+    std::optional<FloorTransition> event = arrive(last, /*tentative=*/true, Ending::kSlowPlateau);
     if (event) event->ended_by_gap = ended_by_gap;
     return event;
   }
@@ -549,6 +631,8 @@ class BarometricFloorEstimator {
     fast_filter_.reset();
     window_.clear();
     plateau_ = fast_plateau_ = {};
+    slow_exit_ = fast_exit_ = {};
+    history_.clear();
     has_block_ = false;
     block_count_ = 0;
     speed_pa_per_s_ = peak_speed_pa_per_s_ = 0.0;
@@ -588,6 +672,9 @@ class BarometricFloorEstimator {
   LowPassFilter filter_, fast_filter_;
   WindowedVariance window_;
   FloorMixture mixture_;
+  TransitionHistory history_;          ///< the low-passed samples of the transition in progress
+  BandExit slow_exit_, fast_exit_;     ///< leaving the level's band, by the slow and the fast pressure
+  double floor_arrival_s_ = 0.0;       ///< [s] t_arrival_s of the current floor (its t_end_s when not a transition's)
   FloorState state_ = FloorState::kUnknown;
   std::optional<int> floor_, from_floor_;
   Plateau plateau_, fast_plateau_;  ///< of the low-passed and of the fast pressure

@@ -24,6 +24,49 @@ enum class TransitionKind {
 };
 
 /// A change of floor, reported on the sample that ends it (or by finish()).
+///
+/// Two pairs of times. t_start_s and t_end_s are what the estimator's
+/// rules saw: the last sample whose 0.1 Hz low-passed pressure was on the
+/// old level, and the first of the plateau that ended the change. Both
+/// trail the motion: the low-pass lags, its output needs a while to leave
+/// a band and to settle into the next, and a plateau that restarts (one
+/// sample outside its range) starts late. t_departure_s and t_arrival_s
+/// undo that with a model of the filter, for placing the change in space.
+///
+/// The model: the height changes at a constant speed v from t0 to t1 (a
+/// pressure ramp; v is the change between the two levels over t1 - t0,
+/// found by a few fixed-point steps from t_end_s - t_start_s). A first-order
+/// low-pass of time constant tau (1 / (2 pi cutoff)) leaves a band b around
+/// the old level D after t0, D - tau (1 - exp(-D / tau)) = b / v, and
+/// settles within b of the new one tau ln(v tau / b) after t1 (at once when
+/// v tau <= b); see ramp_response.hpp. So t0 is the first sample off the
+/// old level's band minus D, and t1 is the moment the filtered pressure
+/// came within b of the new level to stay within 2 b, minus the settling
+/// delay. The first off-band sample, not t_start_s, because the filter
+/// takes each sample as held since the one before and so runs half a
+/// sample ahead of the continuous model, while the first sample beyond the
+/// band comes on average half a sample after the crossing: the two cancel.
+/// For the same reason the settled moment is a sample's time, not
+/// interpolated. Filter and band are those of the rule that ended the
+/// change: the fast low-pass and its band for a ride ended on the fast
+/// plateau, else the slow ones (the level band of the estimator's step).
+/// Nothing in the model depends on the sample rate or the noise, which
+/// only widen the band; the times are good to about a sample period plus
+/// the band's width over the speed. A climb with landings is a ramp at its
+/// mean speed, so the flights' own speed is underestimated (D a little too
+/// long, the settling a little too short).
+///
+/// Fallbacks and bounds: after a gap (after_gap) they are t_start_s and
+/// t_end_s (the motion was not seen; the filters restarted after the gap,
+/// so there is no lag to undo). A turn (a change of direction between
+/// floors, arrived at its extreme) arrives at t_end_s, the extreme, since
+/// the pressure did not settle there. When the settling began before the
+/// oldest low-passed sample the estimator kept (TransitionHistory, the last
+/// 2 * stairs_stop_max_s at 10 Hz), t_arrival_s is t_end_s minus the
+/// settling delay. The departure is then clamped to no earlier than the
+/// arrival on the old floor and no later than t_start_s, the arrival to no
+/// earlier than t_start_s (a ramp shorter than D is a step to the filter,
+/// and its end cannot be resolved) and no later than t_end_s.
 struct FloorTransition {
   double t_start_s = 0.0;        ///< [s] the last sample on the old floor's level (after a gap: the last before it)
   double t_end_s = 0.0;          ///< [s] the first sample on the new floor's level
@@ -42,6 +85,15 @@ struct FloorTransition {
   bool tentative = false;
   bool ended_by_gap = false;   ///< tentative because a gap longer than max_gap_s cut it off
   double longest_gap_s = 0.0;  ///< [s] the longest silence bridged inside the transition
+  // Last, so brace-initialisers of the fields above stay valid.
+  /// [s] when the height began to change (see above): in [the arrival on
+  /// the old floor, t_start_s]. Always set by BarometricFloorEstimator; a
+  /// transition made elsewhere may leave it empty (FloorMapSet then uses
+  /// t_start_s).
+  std::optional<double> t_departure_s = std::nullopt;
+  /// [s] when the height stopped changing: in [t_start_s, t_end_s]. Set and
+  /// used as t_departure_s (FloorMapSet falls back to t_end_s).
+  std::optional<double> t_arrival_s = std::nullopt;
 };
 
 /// The estimator's answer for one sample.

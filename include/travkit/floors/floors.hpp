@@ -11,6 +11,8 @@
 #include "travkit/floors/floor_mixture.hpp"
 #include "travkit/floors/low_pass_filter.hpp"
 #include "travkit/floors/pressure_altitude.hpp"
+#include "travkit/floors/ramp_response.hpp"
 #include "travkit/floors/ride_barometer.hpp"
 #include "travkit/floors/sample_guard.hpp"
+#include "travkit/floors/transition_history.hpp"
 #include "travkit/floors/windowed_variance.hpp"

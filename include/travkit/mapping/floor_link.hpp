@@ -25,8 +25,8 @@ using floors::TransitionKind;
 struct FloorTraversal {
   int from_floor = 0;
   int to_floor = 0;
-  Pose2 from_pose;               ///< [m, m, rad] where it left from_floor (at t_start_s)
-  Pose2 to_pose;                 ///< [m, m, rad] where it arrived on to_floor (at t_end_s)
+  Pose2 from_pose;               ///< [m, m, rad] where it left from_floor (at the transition's t_departure_s)
+  Pose2 to_pose;                 ///< [m, m, rad] where it arrived on to_floor (at the transition's t_arrival_s)
   TransitionKind kind = TransitionKind::kStairs;
   double t_start_s = 0.0;        ///< [s] the last sample on from_floor's level
   double t_end_s = 0.0;          ///< [s] the first sample on to_floor's level

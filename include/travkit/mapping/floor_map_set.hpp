@@ -70,10 +70,16 @@ struct FloorMapSetStats {
 /// the set is empty) and counts it in floors_without_visit.
 ///
 /// Links: a transition is placed at the pose of the newest sample at or
-/// before its t_start_s (the last sample on the floor it left) and at or
-/// before its t_end_s (the first sample on the floor it reached; the
-/// estimator reports the change later, once the new level has held, when
-/// a walker may have left the landing), each at most max_pose_age_s older.
+/// before its t_departure_s (when the height began to change, the filter's
+/// lag undone: see FloorTransition) and at or before its t_arrival_s (when
+/// it stopped changing; the estimator reports the change later, once the
+/// new level has held, when a walker may have left the landing), each at
+/// most max_pose_age_s older. An end with no pose that close (poses come
+/// with the barometer's samples, which a logger may take 24 s apart, and
+/// these instants fall between samples) and a transition without those
+/// times (made by other code) are placed at t_start_s and t_end_s instead:
+/// the last sample on the old level's band and the first of the new
+/// level's plateau, which trail the motion by the filter's lag and more.
 /// Transitions after or cut by a gap (after_gap, ended_by_gap) change
 /// floors but make no link: the way taken was not observed.
 class FloorMapSet {
@@ -237,6 +243,11 @@ class FloorMapSet {
       throw_error("FloorMapSet::update: the transition reported at ", t_s, " s has t_start_s = ", e.t_start_s,
                   " and t_end_s = ", e.t_end_s, " (need t_start_s <= t_end_s <= the sample's time)");
     }
+    const double departure = e.t_departure_s.value_or(e.t_start_s), arrival = e.t_arrival_s.value_or(e.t_end_s);
+    if (!(std::isfinite(departure) && departure <= arrival && arrival <= e.t_end_s)) {
+      throw_error("FloorMapSet::update: the transition reported at ", t_s, " s has t_departure_s = ", departure,
+                  " and t_arrival_s = ", arrival, " (need t_departure_s <= t_arrival_s <= t_end_s)");
+    }
     if (!std::isfinite(e.height_change_m)) throw_error("FloorMapSet::update: a transition's height must be finite");
     if (!floors_.empty() && floors_.count(e.from_floor) == 0 && floors_.count(e.to_floor) == 0) {
       throw_error("FloorMapSet::update: the transition at ", t_s, " s joins floors ", e.from_floor, " and ",
@@ -254,8 +265,8 @@ class FloorMapSet {
       from = find_floor(e.from_floor);
     }
     if (!to) add_empty_floor(e.to_floor, from->height_m + e.height_change_m);
-    const std::optional<Pose2> left = history_.at(e.t_start_s, params_.max_pose_age_s);
-    const std::optional<Pose2> arrived = history_.at(e.t_end_s, params_.max_pose_age_s);
+    const std::optional<Pose2> left = pose_at(e.t_departure_s, e.t_start_s);
+    const std::optional<Pose2> arrived = pose_at(e.t_arrival_s, e.t_end_s);
     if (e.after_gap || e.ended_by_gap || !left || !arrived) {
       ++stats_.transitions_not_linked;
       return;
@@ -264,6 +275,15 @@ class FloorMapSet {
                               e.height_change_m};
     const FloorLinks::Added added = links_.add(trip, params_.link_merge_distance_m);
     ++(added.merged ? stats_.links_merged : stats_.links_created);
+  }
+
+  /// The pose at `instant`, else (no instant, or no pose within
+  /// max_pose_age_s before it) at the sample time `sample_s`.
+  [[nodiscard]] std::optional<Pose2> pose_at(const std::optional<double>& instant, double sample_s) const {
+    if (instant) {
+      if (std::optional<Pose2> pose = history_.at(*instant, params_.max_pose_age_s)) return pose;
+    }
+    return history_.at(sample_s, params_.max_pose_age_s);
   }
 
   void add_empty_floor(int id, double height_m) {
