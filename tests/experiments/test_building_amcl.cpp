@@ -66,8 +66,7 @@ struct Visit {
   int level = -1;
   std::optional<FloorEntry> entry;
   std::size_t updates = 0;
-  double sum_d2 = 0.0, sum_a2 = 0.0, max_m = 0.0;  ///< over the updates after settling
-  std::size_t settled = 0;                          ///< updates after settling
+  double max_m = 0.0;                            ///< [m] worst error after settling
   std::optional<std::size_t> settled_after;         ///< updates until within 0.2 m and 5 deg to the end
   std::vector<std::pair<double, double>> errors;    ///< (m, rad) per update
 };
@@ -149,12 +148,7 @@ Walk walk(std::uint64_t seed, bool floor_events, std::size_t replay_scans = 400)
     }
     if (first_good == v.errors.size()) continue;
     v.settled_after = first_good;
-    for (std::size_t k = first_good; k < v.errors.size(); ++k) {
-      v.sum_d2 += v.errors[k].first * v.errors[k].first;
-      v.sum_a2 += v.errors[k].second * v.errors[k].second;
-      v.max_m = std::max(v.max_m, v.errors[k].first);
-      ++v.settled;
-    }
+    for (std::size_t k = first_good; k < v.errors.size(); ++k) v.max_m = std::max(v.max_m, v.errors[k].first);
   }
   return out;
 }
@@ -171,24 +165,27 @@ TEST_CASE("building AMCL: the localiser follows the walker across 18 changes of 
     // Each floor's first arrival has no link yet (a global start on that
     // floor); the others come through a link.
     CHECK(w.at_link >= 18 - 2);
-    double sum_d2 = 0.0, sum_a2 = 0.0;
-    std::size_t settled = 0, slowest = 0;
+    // Every update on a floor counts, the first ones after each arrival too.
+    double sum_d2 = 0.0, sum_a2 = 0.0, worst_m = 0.0;
+    std::size_t updates = 0;
     for (std::size_t k = 0; k < w.visits.size(); ++k) {
       const Visit& v = w.visits[k];
       INFO("visit " << k << " level " << v.level << ": " << v.updates << " updates, settled after "
                     << (v.settled_after ? int(*v.settled_after) : -1) << ", max " << v.max_m << " m after");
-      if (v.updates < 10) continue;  // a stay too short to judge (the walk leaves again)
-      REQUIRE(v.settled_after.has_value());
-      slowest = std::max(slowest, *v.settled_after);
-      sum_d2 += v.sum_d2;
-      sum_a2 += v.sum_a2;
-      settled += v.settled;
+      if (v.updates >= 10) REQUIRE(v.settled_after.has_value());  // shorter: the walk leaves again at once
+      for (const auto& e : v.errors) {
+        sum_d2 += e.first * e.first;
+        sum_a2 += e.second * e.second;
+        worst_m = std::max(worst_m, e.first);
+        ++updates;
+      }
     }
-    REQUIRE(settled > 1000);
-    const double rms_m = std::sqrt(sum_d2 / double(settled));
-    const double rms_deg = travkit::rad_to_deg(std::sqrt(sum_a2 / double(settled)));
-    UNSCOPED_INFO("seed " << seed << ": RMS " << rms_m << " m, " << rms_deg << " deg over " << settled
-                          << " settled updates; slowest settling " << slowest << " updates");
+    REQUIRE(updates > 2000);
+    const double rms_m = std::sqrt(sum_d2 / double(updates));
+    const double rms_deg = travkit::rad_to_deg(std::sqrt(sum_a2 / double(updates)));
+    UNSCOPED_INFO("seed " << seed << ": RMS " << rms_m << " m, " << rms_deg << " deg over all " << updates
+                          << " updates on floors; worst " << worst_m << " m");
+    CHECK(worst_m < 0.5);
     // The tracking measures of the AMCL issue (tests/localization/test_amcl.cpp).
     CHECK(rms_m <= 0.10);
     CHECK(rms_deg <= 3.0);

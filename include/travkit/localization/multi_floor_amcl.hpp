@@ -45,10 +45,11 @@ namespace travkit::localization {
 /// - a transition from F to G (F != G): the filter of G's map takes over.
 ///   If the source has a link between F and G whose end on F lies within
 ///   max_link_distance_m of the pose the robot left F from (the nearest
-///   such), G's particles are drawn around that link's end on G, moved on
-///   by the odometry since the transition's t_end_s when the odometry kept
-///   between floors reaches back that far, with the covariance of
-///   MultiFloorAmclParams: FloorEntry::kAtLink. Otherwise (no link, a
+///   such), G's particles are drawn around that link's end on G (the pose
+///   at the transition's t_arrival_s) with the covariance of
+///   MultiFloorAmclParams, and the scans kept since then are replayed
+///   through G's filter (without any, the end is moved on by the odometry
+///   since then): FloorEntry::kAtLink. Otherwise (no link, a
 ///   transition after or cut by a gap, one from another floor than the
 ///   filter was on, or the first floor event before any initialisation)
 ///   they are spread over G's free space: FloorEntry::kGlobalNoLink;
@@ -134,7 +135,9 @@ class BasicMultiFloorAmcl {
     }
     if (phase_ != FloorPhase::kNotInitialized && !from_here) ++stats_.transitions_from_other_floor;
     if (gap) ++stats_.transitions_after_gap;
-    arrive(transition.to_floor, link, transition.t_end_s);
+    // The link's arrival end is FloorMapSet's pose at the estimated end of
+    // the climb (t_arrival_s), so the replay starts there.
+    arrive(transition.to_floor, link, transition.t_arrival_s.value_or(transition.t_end_s));
   }
 
   /// One odometry pose and scan (Amcl::update). On a floor with a map they
@@ -254,7 +257,7 @@ class BasicMultiFloorAmcl {
     phase_ = status_.phase;
   }
 
-  void arrive(int floor, const std::optional<LinkArrival>& link, double t_end_s) {
+  void arrive(int floor, const std::optional<LinkArrival>& link, double t_arrival_s) {
     ++stats_.transitions;
     Filter* filter = filter_for(floor);
     if (!filter) {
@@ -272,9 +275,9 @@ class BasicMultiFloorAmcl {
       const double xy = params_.link_std_xy_m * params_.link_std_xy_m;
       const double yaw = params_.link_std_yaw_rad * params_.link_std_yaw_rad;
       const Eigen::Matrix3d spread = Eigen::Vector3d(xy, xy, yaw).asDiagonal();
-      if (!replay_from(*filter, link->arrival, spread, t_end_s)) {
+      if (!replay_from(*filter, link->arrival, spread, t_arrival_s)) {
         Pose2 mean = link->arrival;
-        const std::optional<Pose2> then = odometry_.at(t_end_s, params_.max_odometry_age_s);
+        const std::optional<Pose2> then = odometry_.at(t_arrival_s, params_.max_odometry_age_s);
         if (then && last_odometry_) {
           mean = mean * (then->inverse() * *last_odometry_);
           ++stats_.arrivals_moved_by_odometry;
@@ -308,15 +311,15 @@ class BasicMultiFloorAmcl {
     }
   }
 
-  /// Starts `filter` around `arrival` (the pose at t_end_s) and replays the
-  /// scans kept since t_end_s through it, so it has tracked the walk since
+  /// Starts `filter` around `arrival` (the pose at t_arrival_s) and replays
+  /// the scans kept since then through it, so it has tracked the walk since
   /// the landing with the new floor's map by the time the event came.
   /// False, with the filter untouched, when none was kept from then on.
-  bool replay_from(Filter& filter, const Pose2& arrival, const Eigen::Matrix3d& spread, double t_end_s) {
+  bool replay_from(Filter& filter, const Pose2& arrival, const Eigen::Matrix3d& spread, double t_arrival_s) {
     std::size_t first = 0;
-    while (first < replay_count_ && !(replay_at(first).scan.stamp >= t_end_s)) ++first;
+    while (first < replay_count_ && !(replay_at(first).scan.stamp >= t_arrival_s)) ++first;
     const bool usable = first < replay_count_ &&
-                        replay_at(first).scan.stamp - t_end_s <= std::max(params_.max_odometry_age_s, 0.0) + 1.0;
+                        replay_at(first).scan.stamp - t_arrival_s <= std::max(params_.max_odometry_age_s, 0.0) + 1.0;
     if (!usable) return false;
     filter.initialize(arrival, spread);  // the first replayed odometry is the particles' reference
     for (std::size_t k = first; k < replay_count_; ++k) {

@@ -21,10 +21,12 @@ struct MultiFloorAmclParams {
   /// link's end on that floor must be for the link to count as the way
   /// taken, > 0; farther (a staircase never mapped), the arrival is global.
   double max_link_distance_m = 5.0;
-  /// [s] how much older than a transition's t_end_s the newest odometry
-  /// pose at or before it may be for the walk since the arrival to be
-  /// added to the arrival end, >= 0 and finite. The estimator reports a
-  /// change of floor 1.5 s (lift) to 40 s (stairs) after t_end_s.
+  /// [s] how much older than a transition's t_arrival_s (t_end_s without
+  /// one) the newest odometry pose at or before it may be for the walk
+  /// since the arrival to be added to the arrival end (and how much later
+  /// the first kept scan may be, plus 1 s, for the replay), >= 0 and
+  /// finite. The estimator reports a change of floor 1.5 s (lift) to 40 s
+  /// (stairs) after t_end_s.
   double max_odometry_age_s = 1.0;
   /// [s] span of the odometry kept between floors for that, > 0 and finite.
   double odometry_history_s = 300.0;
