@@ -65,12 +65,12 @@ endif()
 # The test against a real roscore (label ros): bags built from the bundled
 # data and played with rosbag into the nodes (pff_node also with
 # ~target_frame when it has tf2_ros), compared with the library's own result
-# (scan_reference, floor_reference) bit for bit. Skipped (exit 77) when
+# (scan_reference, floor_reference, elevator_reference) bit for bit. Skipped (exit 77) when
 # roscore, rospy or rosbag is missing.
 option(TRAVKIT_ROS_BUILD_TESTS "Build and register the nodes' test against a real roscore" ON)
 if(TRAVKIT_ROS_BUILD_TESTS)
   enable_testing()
-  foreach(_reference IN ITEMS scan floor)
+  foreach(_reference IN ITEMS scan floor elevator)
     add_executable(travkit_ros_${_reference}_reference test/${_reference}_reference.cpp)
     target_link_libraries(travkit_ros_${_reference}_reference PRIVATE travkit::travkit)
     if(TARGET travkit_warnings)
@@ -80,7 +80,7 @@ if(TRAVKIT_ROS_BUILD_TESTS)
   add_test(NAME ros_nodes_against_roscore
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/roscore_test.sh $<TARGET_FILE_DIR:pff_node>
                    $<TARGET_FILE:travkit_ros_scan_reference> ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data
-                   $<TARGET_FILE:travkit_ros_floor_reference>)
+                   $<TARGET_FILE:travkit_ros_floor_reference> $<TARGET_FILE:travkit_ros_elevator_reference>)
   set_tests_properties(ros_nodes_against_roscore PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 240
                        ENVIRONMENT TRAVKIT_ROS_TF2=${TRAVKIT_ROS_HAVE_TF2})
 endif()

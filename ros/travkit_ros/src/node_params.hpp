@@ -1,7 +1,7 @@
 #pragma once
 // Parameter reading shared by the nodes: typed reads that fail loudly on a
-// wrong type, the sensor pose and PFF's stair-rule parameters, and a check
-// that names private parameters nobody reads (typos).
+// wrong type, the sensor pose, PFF's stair-rule parameters and the elevator
+// detector's, and a check that names private parameters nobody reads (typos).
 #include <cstdio>
 #include <set>
 #include <stdexcept>
@@ -11,6 +11,7 @@
 #include <ros/ros.h>
 
 #include "travkit/core/pose.hpp"
+#include "travkit/floors/elevator_params.hpp"
 #include "travkit/pff/params.hpp"
 
 namespace travkit_ros {
@@ -46,6 +47,9 @@ class Parameters {
     if (value < 0) throw ParameterError("parameter ~" + name + " = " + std::to_string(value) + " must be >= 0");
     return static_cast<std::uint32_t>(value);
   }
+
+  /// Whether ~name is set at all.
+  [[nodiscard]] bool is_set(const std::string& name) const { return nh_.hasParam(name); }
 
   /// The private parameters that are set but that no get() asked for.
   [[nodiscard]] std::vector<std::string> unknown() const {
@@ -98,6 +102,36 @@ inline void read_stair_params(Parameters& p, travkit::pff::PffParams& pff) {
     throw ParameterError("parameter ~wall_policy = '" + policy + "' must be 'fixed' or 'crossing'");
   }
   pff.fixed_wall_distance_m = p.get_float("fixed_wall_distance", pff.fixed_wall_distance_m);
+}
+
+/// Every ElevatorParams field as ~elevator_<field>, with its defaults; not
+/// validated here. The names of those that are set are appended to `set`.
+inline void read_elevator_params(Parameters& p, travkit::floors::ElevatorParams& e, std::vector<std::string>& set) {
+  const auto get = [&](const char* field, double& value) {
+    const std::string name = std::string("elevator_") + field;
+    value = p.get<double>(name, value);
+    if (p.is_set(name)) set.push_back(name);
+  };
+  get("smoothing_cutoff_hz", e.smoothing_cutoff_hz);
+  get("baseline_time_constant_s", e.baseline_time_constant_s);
+  get("activity_cutoff_hz", e.activity_cutoff_hz);
+  get("activity_time_constant_s", e.activity_time_constant_s);
+  get("max_activity_mps2", e.max_activity_mps2);
+  get("pulse_threshold_mps2", e.pulse_threshold_mps2);
+  get("min_pulse_s", e.min_pulse_s);
+  get("max_pulse_s", e.max_pulse_s);
+  get("settle_s", e.settle_s);
+  get("max_ride_s", e.max_ride_s);
+  get("min_ride_height_m", e.min_ride_height_m);
+  get("pretrigger_s", e.pretrigger_s);
+  get("max_sample_rate_hz", e.max_sample_rate_hz);
+  get("max_gap_s", e.max_gap_s);
+  get("stuck_after_s", e.stuck_after_s);
+  get("max_abs_acceleration_mps2", e.max_abs_acceleration_mps2);
+  get("baro_smoothing_cutoff_hz", e.baro_smoothing_cutoff_hz);
+  get("baro_tolerance_m", e.baro_tolerance_m);
+  get("baro_tolerance_ratio", e.baro_tolerance_ratio);
+  get("baro_max_age_s", e.baro_max_age_s);
 }
 
 /// Per-message processing time, summed for the periodic and final reports.

@@ -6,11 +6,14 @@
 # every scan and every ~stats message compared with the library's own
 # (scan_bag_and_compare.py); then a bag of the stair racer's barometer log
 # played into floor_node, its floor events compared with the library's
-# (floor_bag_and_compare.py).
+# (floor_bag_and_compare.py); then synthetic elevator rides (Imu and
+# pressure) played into a floor_node with ~use_imu, its elevator_rides
+# compared with the library's (elevator_bag_and_compare.py).
 #
-#   roscore_test.sh NODE_DIR REFERENCE_PROGRAM DATA_DIR [FLOOR_REFERENCE_PROGRAM]
+#   roscore_test.sh NODE_DIR REFERENCE_PROGRAM DATA_DIR [FLOOR_REFERENCE_PROGRAM [ELEVATOR_REFERENCE_PROGRAM]]
 #
-# Without FLOOR_REFERENCE_PROGRAM the floor_node part is left out.
+# Without FLOOR_REFERENCE_PROGRAM the floor_node part is left out, without
+# ELEVATOR_REFERENCE_PROGRAM its elevator part.
 # TRAVKIT_ROS_TF2=1 says pff_node was built with tf2_ros, 0 without (then
 # ~target_frame must stop it at start-up); unset, ldd tells.
 #
@@ -23,6 +26,8 @@ node_dir=$1
 reference=$2
 data_dir=$3
 floor_reference=${4:-}
+elevator_reference=${5:-}
+if [ -z "$floor_reference" ]; then elevator_reference=; fi
 here=$(cd "$(dirname "$0")" && pwd)
 python=/usr/bin/python3
 
@@ -123,6 +128,16 @@ if [ -n "$floor_reference" ]; then
   fi
   echo "roscore_test: a bad floor_node parameter is reported at start-up: $(grep -m1 window_s "$scratch/bad_floor.log")"
 fi
+if [ -n "$elevator_reference" ]; then
+  status=0
+  timeout 30 "$node_dir/floor_node" __name:=bad_elevator_params _use_imu:=true _elevator_min_pulse_s:=-1.0 \
+    >"$scratch/bad_elevator.log" 2>&1 || status=$?
+  if [ "$status" -ne 2 ] || ! grep -q "min_pulse_s" "$scratch/bad_elevator.log"; then
+    echo "roscore_test: FAIL: floor_node with ~elevator_min_pulse_s = -1 gave exit status $status:"
+    cat "$scratch/bad_elevator.log"; exit 1
+  fi
+  echo "roscore_test: a bad elevator parameter is reported at start-up: $(grep -m1 min_pulse_s "$scratch/bad_elevator.log")"
+fi
 
 start "$scratch/cloud_node.log" "$node_dir/pff_node" cloud_in:=/points scan:=/scan \
   _angle_min:=-3.141592653589793 _angle_max:=3.141592653589793 _angle_increment:=0.006981317007977318 \
@@ -145,9 +160,16 @@ if [ "$TRAVKIT_ROS_TF2" = 1 ]; then
   tf_args=(--tf)
 fi
 if [ -n "$floor_reference" ]; then
-  start "$scratch/floor_node.log" "$node_dir/floor_node" pressure:=/pressure
+  # Without ~use_imu; the elevator parameter it is given must be named as ignored.
+  start "$scratch/floor_node.log" "$node_dir/floor_node" pressure:=/pressure _elevator_settle_s:=2.0
   floor_node=$started
   nodes+=("$floor_node")
+fi
+if [ -n "$elevator_reference" ]; then
+  # With ~use_imu, in /elevator; the synthetic Imu's +x is up when it gives no orientation.
+  start "$scratch/elevator_node.log" "$node_dir/floor_node" __ns:=/elevator _use_imu:=true \
+    _imu_up_x:=1.0 _imu_up_y:=0.0 _imu_up_z:=0.0
+  nodes+=("$started")
 fi
 
 status=0
@@ -158,6 +180,12 @@ if [ -n "$floor_reference" ]; then
   # played at 2000 times real time (about 19 s).
   timeout 100 "$python" "$here/floor_bag_and_compare.py" --reference "$floor_reference" \
     --log "$data_dir/baro/pa/everest_stairs.csv" --bag "$scratch/pressure.bag" --rate 2000 || status=$?
+fi
+if [ -n "$elevator_reference" ]; then
+  # Four synthetic rides over about 130 s, played at 5 times real time (about 26 s).
+  timeout 100 "$python" "$here/elevator_bag_and_compare.py" --reference "$elevator_reference" \
+    --bag "$scratch/elevator.bag" --csv "$scratch/elevator.csv" --ns /elevator --plain-node /floor_node \
+    --rate 5 || status=$?
 fi
 
 for node in "${nodes[@]}"; do
@@ -192,6 +220,26 @@ if [ -n "$floor_reference" ]; then
   if ! grep -q "dropped a pressure sample: stamp .* is not after the previous one" "$scratch/floor_node.log"; then
     echo "roscore_test: FAIL: floor_node did not report the stamp going backwards"; status=1
   fi
+  if ! grep -q "elevator_settle_s is set but ~use_imu is false" "$scratch/floor_node.log"; then
+    echo "roscore_test: FAIL: floor_node without ~use_imu did not name ~elevator_settle_s as ignored"; status=1
+  fi
+fi
+if [ -n "$elevator_reference" ]; then
+  grep -h "dropped an Imu sample\|elevator detector" "$scratch/elevator_node.log" || true
+  # The NaN acceleration and the Imu stamp 1000 s back: each logged as
+  # dropped, counted once at shutdown, and the node ran on (the rides after
+  # them matched the library's).
+  if ! grep -q "dropped an Imu sample: .* is not finite" "$scratch/elevator_node.log"; then
+    echo "roscore_test: FAIL: floor_node did not report the NaN acceleration"; status=1
+  fi
+  if ! grep -q "dropped an Imu sample: stamp .* is not after the previous one" "$scratch/elevator_node.log"; then
+    echo "roscore_test: FAIL: floor_node did not report the Imu stamp going backwards"; status=1
+  fi
+  if ! grep -q "elevator detector: 13000 Imu samples used, 1 not finite, 0 out of range, 1 out of order, 0 stuck; 4 rides" \
+      "$scratch/elevator_node.log"; then
+    echo "roscore_test: FAIL: floor_node's elevator totals at shutdown are not 13000 used, 1 + 1 dropped, 4 rides"
+    status=1
+  fi
 fi
 # The misspelt ~min_heigth is named at start-up (and changes nothing).
 if ! grep -q "min_heigth is not one of this node's" "$scratch/cloud_node.log"; then
@@ -204,6 +252,7 @@ if [ "$status" -ne 0 ]; then
   echo "--- cloud node"; cat "$scratch/cloud_node.log"; echo "--- depth node"; cat "$scratch/depth_node.log"
   if [ "$TRAVKIT_ROS_TF2" = 1 ]; then echo "--- tf node"; cat "$scratch/tf_node.log"; fi
   if [ -n "$floor_reference" ]; then echo "--- floor node"; tail -n 100 "$scratch/floor_node.log"; fi
+  if [ -n "$elevator_reference" ]; then echo "--- elevator floor node"; tail -n 100 "$scratch/elevator_node.log"; fi
   echo "roscore_test: FAILED"
   exit 1
 fi
