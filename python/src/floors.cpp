@@ -105,6 +105,9 @@ void bind_estimator(py::module_& m) {
       .def_readonly("tentative", &T::tentative, "the data ended or broke off before the new level held")
       .def_readonly("ended_by_gap", &T::ended_by_gap)
       .def_readonly("longest_gap_s", &T::longest_gap_s, "[s]")
+      .def_readonly("t_departure_s", &T::t_departure_s,
+                    "[s] when the height began to change (the low-pass's lag undone), or None")
+      .def_readonly("t_arrival_s", &T::t_arrival_s, "[s] when the height stopped changing, or None")
       .def("__repr__", [](const T& t) {
         return "FloorTransition(" + std::to_string(t.from_floor) + " -> " + std::to_string(t.to_floor) + ", " +
                (t.kind == fl::TransitionKind::kElevator ? "elevator" : "stairs") + ", height_change_m=" +

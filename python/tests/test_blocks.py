@@ -27,6 +27,9 @@ def test_floors_match_cpp_sample_by_sample_and_from_arrays(reference, data_dir):
     last = one_by_one.finish()
     assert as_tuples(changes + ([last] if last else [])) == expected
     assert one_by_one.stats.accepted == accepted
+    for c in changes:  # the lag-corrected instants bracket the rules' own
+        assert c.t_departure_s is not None and c.t_arrival_s is not None
+        assert c.t_departure_s <= c.t_start_s <= c.t_arrival_s <= c.t_end_s
 
     whole = travkit.floors.BarometricFloorEstimator()
     out = whole.update_many(t, p)

@@ -309,6 +309,12 @@ class FloorTransition:
     @property
     def longest_gap_s(self) -> float:
         """[s]"""
+    @property
+    def t_departure_s(self) -> typing.Optional[float]:
+        """[s] when the height began to change (the low-pass's lag undone), or None"""
+    @property
+    def t_arrival_s(self) -> typing.Optional[float]:
+        """[s] when the height stopped changing, or None"""
     def __repr__(self) -> str: ...
 
 class FloorEstimate:
