@@ -15,9 +15,9 @@
 #include <optional>
 #include <vector>
 
+#include "../localization/amcl_test_world.hpp"  // OdometrySim: the odometry errors of test_amcl.cpp
 #include "experiments/building_floors_scoring.hpp"
 #include "travkit/localization/multi_floor_amcl.hpp"
-#include "travkit/localization/particle_rng.hpp"
 #include "travkit/sim/building.hpp"
 #include "travkit/sim/building_route.hpp"
 
@@ -39,27 +39,6 @@ const Mapped& mapped() {
   static const Mapped m;
   return m;
 }
-
-/// Wheel odometry: each step's motion scaled by 1 % +- 2 %, its turn by
-/// +- 2 %, and a drift of 0.5 +- 1 deg per metre, in a frame of its own.
-class Odometry {
- public:
-  explicit Odometry(std::uint64_t seed) : rng_(seed) {}
-  Pose2 step(const Pose2& before, const Pose2& after) {
-    const Pose2 inc = before.inverse() * after;
-    const double d = std::hypot(inc.x, inc.y);
-    const double scale = 1.01 + 0.02 * rng_.normal();
-    const double yaw = inc.yaw * (1.0 + 0.02 * rng_.normal()) +
-                       d * travkit::deg_to_rad(0.5 + 1.0 * rng_.normal());
-    pose_ = pose_ * Pose2{inc.x * scale, inc.y * scale, yaw};
-    return pose_;
-  }
-  [[nodiscard]] const Pose2& pose() const noexcept { return pose_; }
-
- private:
-  travkit::localization::ParticleRng rng_;
-  Pose2 pose_{3.0, -2.0, 0.5};
-};
 
 /// One stay on a floor: the localiser's errors on it.
 struct Visit {
@@ -95,7 +74,7 @@ Walk walk(std::uint64_t seed, bool floor_events, std::size_t replay_scans = 400)
 
   travkit::floors::BarometricFloorEstimator estimator(m.options.estimator);
   travkit::sim::NoiseSource noise(m.options.noise, seed + 100);
-  Odometry odometry(seed);
+  amcl_test::OdometrySim odometry(seed);
   travkit::LaserScan scan;
   Walk out;
   Pose2 previous = route.pose_at(0.0);

@@ -9,11 +9,11 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "pressure_log.hpp"
 
 using travkit::floors::BarometricFloorEstimator;
 using travkit::floors::FloorTransition;
@@ -21,24 +21,9 @@ using travkit::floors::TransitionKind;
 
 namespace {
 
-struct Sample {
-  double t_s, pressure_pa;
-};
+using Sample = test_data::PressureSample;
 
-std::vector<Sample> read_pa_csv(const std::string& name) {
-  const std::string path = std::string(TRAVKIT_TEST_DATA_DIR) + "/baro/pa/" + name;
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::vector<Sample> rows;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    Sample s{};
-    if (std::sscanf(line.c_str(), "%lf,%lf", &s.t_s, &s.pressure_pa) == 2) rows.push_back(s);
-  }
-  REQUIRE_FALSE(rows.empty());
-  return rows;
-}
+std::vector<Sample> read_pa_csv(const std::string& name) { return test_data::read_pressure_log(name); }
 
 /// Every event of the log, finish()'s included.
 std::vector<FloorTransition> events_of(const std::string& name, BarometricFloorEstimator& estimator) {

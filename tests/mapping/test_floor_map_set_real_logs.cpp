@@ -15,10 +15,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
+
+#include "pressure_log.hpp"
 
 using travkit::Pose2;
 using travkit::floors::BarometricFloorEstimator;
@@ -32,24 +32,9 @@ using travkit::mapping::planar_distance;
 
 namespace {
 
-struct Sample {
-  double t_s, pressure_pa;
-};
+using Sample = test_data::PressureSample;
 
-std::vector<Sample> read_pa_csv(const std::string& name) {
-  const std::string path = std::string(TRAVKIT_TEST_DATA_DIR) + "/baro/pa/" + name;
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::vector<Sample> rows;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    Sample s{};
-    if (std::sscanf(line.c_str(), "%lf,%lf", &s.t_s, &s.pressure_pa) == 2) rows.push_back(s);
-  }
-  REQUIRE_FALSE(rows.empty());
-  return rows;
-}
+std::vector<Sample> read_pa_csv(const std::string& name) { return test_data::read_pressure_log(name); }
 
 // The synthetic building, in the map frame all floors share.
 const Pose2 kStairsLow{2.0, 3.0, 0.0};   // where the flight leaves the lower floor
