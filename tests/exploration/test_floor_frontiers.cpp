@@ -2,10 +2,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
+
+#include "count_grid.hpp"
+#include "floor_events.hpp"
+
 using travkit::Pose2;
 using travkit::exploration::FrontierDetector;
-using travkit::floors::FloorEstimate;
-using travkit::floors::FloorState;
 using travkit::mapping::FloorLink;
 using travkit::mapping::FloorMapSet;
 using travkit::mapping::FloorMapSetParams;
@@ -74,10 +77,7 @@ TEST_CASE("floor frontiers: per floor, whether frontiers remain and the ways to 
 
   CHECK_FALSE(travkit::exploration::floor_frontiers(set, 5, detector));
   CHECK_FALSE(travkit::exploration::current_floor_frontiers(set, detector));  // on no floor yet
-  FloorEstimate on_1;
-  on_1.state = FloorState::kOnFloor;
-  on_1.floor = 1;
-  set.update(0.0, on_1, Pose2{});
+  set.update(0.0, test_floors::on_floor(1), Pose2{});
   const auto current = travkit::exploration::current_floor_frontiers(set, detector);
   REQUIRE(current);
   CHECK(current->floor == 1);
@@ -113,4 +113,33 @@ TEST_CASE("floor frontiers: each floor's valid area decides whether it is explor
   REQUIRE(all.size() == 2);
   CHECK_FALSE(all[0].frontiers_remain);
   CHECK(all[1].frontiers_remain);
+}
+
+TEST_CASE("floor frontiers of a set of a user's grid type", "[exploration][floor_frontiers][writable_grid]") {
+  FloorMapSetParams p = params();
+  p.resolution_m = 0.125;  // exact in the user's float resolution
+  travkit::mapping::BasicFloorMapSet<test_grids::CountGrid> set(p, [](const FloorMapSetParams& q, int) {
+    return test_grids::CountGrid(q.width_cells, q.height_cells, float(q.resolution_m), q.origin);
+  });
+  set.update(0.0, test_floors::on_floor(0), Pose2{2.5, 2.5, 0.0});
+  // Beams without a return clear 1.5 m around the robot and end in the unknown: frontiers all round.
+  travkit::LaserScan scan;
+  scan.range_min = 0.1f;
+  scan.range_max = 10.0f;
+  scan.angle_min = -3.14f;
+  scan.angle_increment = 0.01f;
+  scan.ranges.assign(628, std::numeric_limits<float>::infinity());
+  travkit::mapping::InsertionParams insertion;
+  insertion.no_return_clear_m = 1.5f;
+  REQUIRE(set.insert_scan(scan, Pose2{2.5, 2.5, 0.0}, insertion));
+  FrontierDetector detector;
+  const auto open = travkit::exploration::current_floor_frontiers(set, detector);
+  REQUIRE(open);
+  CHECK(open->floor == 0);
+  CHECK(open->frontiers_remain);
+  CHECK(open->frontiers.frontier_cells > 20);
+  CHECK(open->link_ends.empty());
+  const auto all = travkit::exploration::all_floor_frontiers(set, detector);
+  REQUIRE(all.size() == 1);
+  CHECK(all[0].frontiers.frontier_cells == open->frontiers.frontier_cells);
 }

@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "amcl_test_world.hpp"
+#include "count_grid.hpp"
+#include "floor_events.hpp"
 #include "travkit/mapping/floor_map_set.hpp"
 #include "travkit/sim/path.hpp"
 
 using travkit::LaserScan;
 using travkit::Pose2;
 using travkit::floors::FloorEstimate;
-using travkit::floors::FloorState;
 using travkit::floors::FloorTransition;
 using travkit::localization::AmclParams;
 using travkit::localization::AmclStatus;
@@ -27,6 +28,8 @@ using travkit::mapping::FloorLink;
 using travkit::mapping::FloorMapSet;
 using travkit::mapping::OccupancyGrid;
 using Localiser = MultiFloorAmcl<FloorMapSet>;
+using test_floors::on_floor;
+using test_floors::on_stairs;
 
 namespace {
 
@@ -199,19 +202,6 @@ class ErrorLog {
 struct Trip {
   Errors floor0, floor1;
 };
-
-FloorEstimate on_floor(int floor) {
-  FloorEstimate e;
-  e.state = FloorState::kOnFloor;
-  e.floor = floor;
-  return e;
-}
-
-FloorEstimate on_stairs() {
-  FloorEstimate e;
-  e.state = FloorState::kOnStairs;
-  return e;
-}
 
 FloorTransition climb(double t_start_s, double t_end_s) {
   FloorTransition t;
@@ -562,6 +552,8 @@ TEST_CASE("MultiFloorAmcl over a user's map source without links", "[localizatio
   using travkit::localization::is_floor_map_source_v;
   STATIC_REQUIRE(is_floor_map_source_v<FloorMapSet>);
   STATIC_REQUIRE(has_link_ends_v<FloorMapSet>);
+  STATIC_REQUIRE(is_floor_map_source_v<travkit::mapping::BasicFloorMapSet<test_grids::CountGrid>>);
+  STATIC_REQUIRE(has_link_ends_v<travkit::mapping::BasicFloorMapSet<test_grids::CountGrid>>);
   STATIC_REQUIRE(is_floor_map_source_v<OneFloorEach>);
   STATIC_REQUIRE_FALSE(has_link_ends_v<OneFloorEach>);
   STATIC_REQUIRE_FALSE(is_floor_map_source_v<OccupancyGrid>);

@@ -7,16 +7,18 @@
 #include <sstream>
 #include <string>
 
+#include "count_grid.hpp"
+#include "floor_events.hpp"
+
 using travkit::LaserScan;
 using travkit::Pose2;
-using travkit::floors::FloorEstimate;
-using travkit::floors::FloorState;
-using travkit::floors::FloorTransition;
 using travkit::floors::TransitionKind;
 using travkit::mapping::FloorMapSet;
 using travkit::mapping::FloorMapSetParams;
 using travkit::mapping::read_floor_maps;
 using travkit::mapping::write_floor_maps;
+using test_floors::arrival;
+using test_floors::on_floor;
 
 namespace {
 
@@ -25,26 +27,6 @@ std::filesystem::path fresh_dir(const char* name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
-}
-
-FloorEstimate on(int floor) {
-  FloorEstimate e;
-  e.state = FloorState::kOnFloor;
-  e.floor = floor;
-  return e;
-}
-
-FloorEstimate arrival(int from, int to, double t_start_s, double t_end_s, double height_m, TransitionKind kind) {
-  FloorEstimate e = on(to);
-  FloorTransition tr;
-  tr.from_floor = from;
-  tr.to_floor = to;
-  tr.t_start_s = t_start_s;
-  tr.t_end_s = t_end_s;
-  tr.height_change_m = height_m;
-  tr.kind = kind;
-  e.transition = tr;
-  return e;
 }
 
 LaserScan ring(float range) {
@@ -65,7 +47,7 @@ FloorMapSet three_floors() {
   p.resolution_m = 0.1;
   p.origin = {-6.0, -4.0, 0.25};
   FloorMapSet set(p);
-  set.update(0.0, on(0), Pose2{1.0, 2.0, 0.5});
+  set.update(0.0, on_floor(0), Pose2{1.0, 2.0, 0.5});
   REQUIRE(set.insert_scan(ring(2.0f), Pose2{0.0, 0.0, 0.0}));
   set.update(10.0, arrival(0, 2, 0.0, 10.0, 6.4, TransitionKind::kStairs), Pose2{1.5, 2.0, 0.5});
   REQUIRE(set.insert_scan(ring(3.0f), Pose2{0.5, 0.0, 0.0}));
@@ -136,8 +118,45 @@ TEST_CASE("floor maps: write then read gives the same floors, cells and links", 
   CHECK_FALSE(loaded.current_floor());
   // The loaded set goes on mapping where it stopped once the estimator says where it is.
   FloorMapSet again = read_floor_maps(index.string());
-  again.update(100.0, on(2), Pose2{});
+  again.update(100.0, on_floor(2), Pose2{});
   CHECK(again.insert_scan(ring(2.5f), Pose2{}));
+}
+
+TEST_CASE("floor maps: a set of a user's grid type is written by the Grid concept", "[mapping][floor_map_files]") {
+  FloorMapSetParams p;
+  p.width_cells = 64;
+  p.height_cells = 48;
+  p.resolution_m = 0.125;
+  p.origin = {-4.0, -3.0, 0.0};
+  travkit::mapping::BasicFloorMapSet<test_grids::CountGrid> set(p, [](const FloorMapSetParams& q, int) {
+    return test_grids::CountGrid(q.width_cells, q.height_cells, float(q.resolution_m), q.origin);
+  });
+  set.update(0.0, on_floor(0), Pose2{});
+  REQUIRE(set.insert_scan(ring(2.0f), Pose2{}));
+  set.update(10.0, arrival(0, 1, 0.0, 10.0, 3.0), Pose2{0.5, 0.5, 0.0});
+  REQUIRE(set.insert_scan(ring(1.0f), Pose2{0.5, 0.5, 0.0}));
+  const std::filesystem::path index = fresh_dir("count_grid") / "index.yaml";
+  write_floor_maps(set, index.string());
+
+  const FloorMapSet loaded = read_floor_maps(index.string());
+  REQUIRE(loaded.floors().size() == 2);
+  REQUIRE(loaded.links().size() == 1);
+  for (const auto& [id, floor] : set.floors()) {
+    const auto* other = loaded.find_floor(id);
+    REQUIRE(other);
+    CHECK(other->height_m == floor.height_m);
+    const travkit::GridThresholds own = travkit::grid_thresholds(floor.grid);
+    std::size_t differ = 0, occupied = 0;
+    for (int j = 0; j < p.height_cells; ++j) {
+      for (int i = 0; i < p.width_cells; ++i) {
+        const travkit::CellState s = travkit::cell_state(floor.grid, i, j, own);
+        differ += other->grid.state(i, j) != s ? 1 : 0;
+        occupied += s == travkit::CellState::kOccupied ? 1 : 0;
+      }
+    }
+    CHECK(differ == 0);
+    CHECK(occupied > 0);
+  }
 }
 
 TEST_CASE("floor maps: an empty set round-trips", "[mapping][floor_map_files]") {

@@ -11,6 +11,9 @@
 
 #include <Eigen/Core>
 
+#include "count_grid.hpp"
+#include "floor_events.hpp"
+
 using travkit::LaserScan;
 using travkit::Pose2;
 using travkit::floors::FloorEstimate;
@@ -22,6 +25,9 @@ using travkit::mapping::CellState;
 using travkit::mapping::FloorMapSet;
 using travkit::mapping::FloorMapSetParams;
 using travkit::mapping::OccupancyGrid;
+using test_floors::arrival;
+using test_floors::on_floor;
+using test_floors::on_stairs;
 
 namespace {
 
@@ -32,35 +38,6 @@ FloorMapSetParams small_params() {
   p.resolution_m = 0.1;
   p.origin = {-10.0, -10.0, 0.0};
   return p;
-}
-
-FloorEstimate on_floor(int id) {
-  FloorEstimate e;
-  e.state = FloorState::kOnFloor;
-  e.floor = id;
-  return e;
-}
-
-FloorEstimate on_stairs() {
-  FloorEstimate e;
-  e.state = FloorState::kOnStairs;
-  return e;
-}
-
-// The estimate of the sample that ends a change of floor, as the estimator
-// reports it: already on the new floor.
-FloorEstimate arrival(int from, int to, double t_start_s, double t_end_s, double height_m,
-                      TransitionKind kind = TransitionKind::kStairs) {
-  FloorEstimate e = on_floor(to);
-  FloorTransition tr;
-  tr.from_floor = from;
-  tr.to_floor = to;
-  tr.t_start_s = t_start_s;
-  tr.t_end_s = t_end_s;
-  tr.height_change_m = height_m;
-  tr.kind = kind;
-  e.transition = tr;
-  return e;
 }
 
 // One beam straight along the sensor's x axis, ending on a wall `range` m away.
@@ -89,7 +66,8 @@ std::size_t observed_cells(const OccupancyGrid& g) {
 // A climb from `from` to `to`: on `from` at t, t+1; on the stairs t+2..t+5
 // at `stairs`; the estimator's end of the transition (first sample on the
 // new level) at t+4; reported at t+6, where the walker has moved on to `after`.
-double climb(FloorMapSet& set, double t, int from, int to, double height_m, const Pose2& before,
+template <class Set>
+double climb(Set& set, double t, int from, int to, double height_m, const Pose2& before,
              const Pose2& stairs, const Pose2& after, TransitionKind kind = TransitionKind::kStairs) {
   set.update(t, on_floor(from), before);
   set.update(t + 1, on_floor(from), before);
@@ -136,6 +114,79 @@ TEST_CASE("FloorMapSet: a wall inserted on one floor never appears on another", 
   CHECK(set.stats().scans_inserted == 2);
   CHECK(set.find_floor(1)->height_m == Approx(3.5));
   CHECK(set.find_floor(0)->height_m == 0.0);
+}
+
+TEST_CASE("FloorMapSet of a user's grid type: its maker makes each floor's grid, scans go to the current one",
+          "[mapping][floor_map_set][writable_grid]") {
+  using Set = travkit::mapping::BasicFloorMapSet<test_grids::CountGrid>;
+  FloorMapSetParams p = small_params();
+  p.resolution_m = 0.125;  // exact in the user's float resolution
+  std::vector<int> made;
+  const auto make = [&made](const FloorMapSetParams& q, int floor) {
+    made.push_back(floor);
+    return test_grids::CountGrid(q.width_cells, q.height_cells, float(q.resolution_m), q.origin);
+  };
+  Set set(p, make);
+  set.update(0.0, on_floor(0), Pose2{0, 0, 0});
+  REQUIRE(set.insert_scan(one_beam(3.05f), Pose2{0, 0, 0}));
+  double t = climb(set, 1.0, 0, 1, 3.5, {0, 0, 0}, {5, 5, 0}, {6, 5, 0});
+  set.update(t, on_floor(1), Pose2{0, 0, 0});
+  REQUIRE(set.insert_scan(one_beam(2.05f), Pose2{0.0, 0.0, 1.5707963267948966}));
+  const std::vector<Eigen::Vector3f> cloud = {Eigen::Vector3f(-2.0f, 0.0f, 0.2f)};
+  REQUIRE(set.insert_cloud(cloud, travkit::Pose3::Identity()));
+
+  CHECK(made == std::vector<int>{0, 1});
+  REQUIRE(set.links().size() == 1);
+  const test_grids::CountGrid& g0 = set.find_floor(0)->grid;
+  const test_grids::CountGrid& g1 = set.find_floor(1)->grid;
+  const auto cell = [](const test_grids::CountGrid& g, double x, double y) {
+    const auto c = travkit::world_to_cell(g, x, y);
+    REQUIRE(c);
+    return *c;
+  };
+  const Eigen::Vector2i wall0 = cell(g0, 3.06, 0.05), wall1 = cell(g1, 0.05, 2.06), post1 = cell(g1, -1.95, 0.05);
+  CHECK(g0.hits(wall0.x(), wall0.y()) == 1);
+  CHECK(g1.hits(wall1.x(), wall1.y()) == 1);
+  CHECK(g1.hits(post1.x(), post1.y()) == 1);
+  CHECK(g0.hits(wall1.x(), wall1.y()) + g0.misses(wall1.x(), wall1.y()) == 0);  // floor 1's wall is not on floor 0
+  CHECK(g1.hits(wall0.x(), wall0.y()) + g1.misses(wall0.x(), wall0.y()) == 0);
+  CHECK(g0.outside_updates() + g1.outside_updates() == 0);
+  CHECK(set.stats().scans_inserted == 2);
+  CHECK(set.stats().clouds_inserted == 1);
+}
+
+TEST_CASE("FloorMapSet: a grid maker must be given and keep the set's geometry", "[mapping][floor_map_set][writable_grid]") {
+  using Set = travkit::mapping::BasicFloorMapSet<test_grids::CountGrid>;
+  CHECK_THROWS_WITH(Set(small_params(), nullptr), Catch::Contains("grid maker is empty"));
+  // small_params' 0.1 m is not a float: the user's grid would be 1.5e-9 m off.
+  Set set(small_params(), [](const FloorMapSetParams& q, int) {
+    return test_grids::CountGrid(q.width_cells, q.height_cells, float(q.resolution_m), q.origin);
+  });
+  CHECK_THROWS_WITH(set.update(0.0, on_floor(0), Pose2{}),
+                    Catch::Contains("grid maker") && Catch::Contains("floor 0") && Catch::Contains("geometry"));
+  CHECK(set.floors().empty());
+
+  // A maker that fails on the floor a transition reaches leaves the set as it was.
+  FloorMapSetParams p = small_params();
+  p.resolution_m = 0.125;
+  Set upstairs_broken(p, [](const FloorMapSetParams& q, int floor) {
+    return test_grids::CountGrid(q.width_cells + (floor == 1 ? 1 : 0), q.height_cells, float(q.resolution_m), q.origin);
+  });
+  upstairs_broken.update(0.0, on_floor(0), Pose2{});
+  upstairs_broken.update(1.0, on_stairs(), Pose2{});
+  CHECK_THROWS_WITH(upstairs_broken.update(2.0, arrival(0, 1, 0.0, 2.0, 3.0), Pose2{}), Catch::Contains("floor 1"));
+  CHECK(upstairs_broken.floors().size() == 1);
+  CHECK(upstairs_broken.stats().samples == 2);
+  CHECK(upstairs_broken.stats().transitions == 0);
+  CHECK(upstairs_broken.state() == FloorState::kOnStairs);
+  FloorTransition last;
+  last.from_floor = 0;
+  last.to_floor = 1;
+  last.t_start_s = 0.0;
+  last.t_end_s = 1.0;
+  last.height_change_m = 3.0;
+  CHECK_THROWS_WITH(upstairs_broken.finish(last), Catch::Contains("floor 1"));
+  CHECK(upstairs_broken.floors().size() == 1);
 }
 
 TEMPLATE_TEST_CASE("FloorMapSet: clouds go to the current floor's grid, any point type", "[mapping][floor_map_set]",

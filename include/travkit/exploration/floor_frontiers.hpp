@@ -5,8 +5,10 @@
 #include <cstddef>
 #include <map>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
+#include "travkit/core/grid.hpp"
 #include "travkit/exploration/classified_grid.hpp"
 #include "travkit/exploration/classify.hpp"
 #include "travkit/exploration/frontier_detector.hpp"
@@ -36,13 +38,19 @@ using FloorValidAreas = std::map<int, ValidArea>;
 /// entry in `areas` for the floor, the detector searches inside it and gets
 /// its own area back afterwards; without one, it keeps its own (none: the
 /// whole grid).
-[[nodiscard]] inline std::optional<FloorFrontiers> floor_frontiers(const mapping::FloorMapSet& set, int floor,
-                                                                   FrontierDetector& detector,
-                                                                   const FloorValidAreas& areas = {}) {
-  const mapping::FloorMap* map = set.find_floor(floor);
+template <class Grid>
+[[nodiscard]] std::optional<FloorFrontiers> floor_frontiers(const mapping::BasicFloorMapSet<Grid>& set, int floor,
+                                                            FrontierDetector& detector,
+                                                            const FloorValidAreas& areas = {}) {
+  const auto* map = set.find_floor(floor);
   if (!map) return std::nullopt;
   ClassifiedGrid classified;
-  classify(map->grid, classified);
+  if constexpr (std::is_same_v<Grid, mapping::OccupancyGrid>) {
+    classify(map->grid, classified);
+  } else {
+    const GridThresholds own = travkit::grid_thresholds(map->grid);
+    classify(map->grid, ClassificationParams{own.free, own.occupied}, classified);
+  }
   FloorFrontiers out;
   out.floor = floor;
   const auto area = areas.find(floor);
@@ -61,18 +69,20 @@ using FloorValidAreas = std::map<int, ValidArea>;
 
 /// floor_frontiers of the current floor; nullopt between floors or while
 /// no floor is known.
-[[nodiscard]] inline std::optional<FloorFrontiers> current_floor_frontiers(const mapping::FloorMapSet& set,
-                                                                           FrontierDetector& detector,
-                                                                           const FloorValidAreas& areas = {}) {
+template <class Grid>
+[[nodiscard]] std::optional<FloorFrontiers> current_floor_frontiers(const mapping::BasicFloorMapSet<Grid>& set,
+                                                                    FrontierDetector& detector,
+                                                                    const FloorValidAreas& areas = {}) {
   const std::optional<int> floor = set.current_floor();
   if (!floor) return std::nullopt;
   return floor_frontiers(set, *floor, detector, areas);
 }
 
 /// floor_frontiers of every floor of the set, in floor id order.
-[[nodiscard]] inline std::vector<FloorFrontiers> all_floor_frontiers(const mapping::FloorMapSet& set,
-                                                                     FrontierDetector& detector,
-                                                                     const FloorValidAreas& areas = {}) {
+template <class Grid>
+[[nodiscard]] std::vector<FloorFrontiers> all_floor_frontiers(const mapping::BasicFloorMapSet<Grid>& set,
+                                                              FrontierDetector& detector,
+                                                              const FloorValidAreas& areas = {}) {
   std::vector<FloorFrontiers> out;
   for (const auto& entry : set.floors()) out.push_back(*floor_frontiers(set, entry.first, detector, areas));
   return out;

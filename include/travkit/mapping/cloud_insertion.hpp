@@ -15,6 +15,7 @@
 #include "travkit/core/pose.hpp"
 #include "travkit/mapping/occupancy_grid.hpp"
 #include "travkit/mapping/scan_insertion.hpp"
+#include "travkit/mapping/writable_grid.hpp"
 
 namespace travkit::mapping {
 
@@ -75,19 +76,24 @@ class CloudBandInserter {
   [[nodiscard]] const CloudBandParams& params() const noexcept { return params_; }
 
   /// Inserts `cloud` (sensor frame, any travkit cloud type) seen from
-  /// T_map_sensor. Non-finite points are skipped and counted.
-  /// \throw travkit::Error when T_map_sensor has a non-finite entry.
-  template <class Cloud>
-  CloudInsertionStats insert(OccupancyGrid& grid, const Cloud& cloud, const Pose3d& T_map_sensor) {
+  /// T_map_sensor into `grid`, any WritableGrid (mapping/writable_grid.hpp).
+  /// Non-finite points are skipped and counted.
+  /// \throw travkit::Error when T_map_sensor has a non-finite entry or the
+  ///        grid's geometry fails check_grid.
+  template <class Grid, class Cloud>
+  CloudInsertionStats insert(Grid& grid, const Cloud& cloud, const Pose3d& T_map_sensor) {
+    require_writable_grid<Grid>();
     if (!T_map_sensor.matrix().allFinite()) {
       travkit::detail::throw_error("CloudBandInserter::insert: T_map_sensor has a non-finite entry");
     }
-    start_frame(grid);
+    check_grid(grid, "CloudBandInserter::insert");
+    const GridGeometry geometry(grid);
+    start_frame(std::size_t(geometry.width()) * std::size_t(geometry.height()));
     CloudInsertionStats stats;
     const Eigen::Matrix3f R = T_map_sensor.linear().cast<float>();
     const Eigen::Vector3f t = T_map_sensor.translation().cast<float>();
     const float range2 = params_.range_max_m * params_.range_max_m;
-    const auto width = static_cast<std::size_t>(grid.width());
+    const auto width = static_cast<std::size_t>(geometry.width());
     for_each_point(cloud, [&](std::size_t, float x, float y, float z) {
       const Eigen::Vector3f p = R * Eigen::Vector3f(x, y, z) + t;
       const float dx = p.x() - t.x(), dy = p.y() - t.y();
@@ -97,8 +103,8 @@ class CloudBandInserter {
         ++stats.points_ignored;
         return;
       }
-      const Eigen::Vector2d g = grid.world_to_grid(double(p.x()), double(p.y()));
-      if (!(g.x() >= 0.0 && g.y() >= 0.0 && g.x() < double(grid.width()) && g.y() < double(grid.height()))) {
+      const Eigen::Vector2d g = geometry.to_grid(double(p.x()), double(p.y()));
+      if (!(g.x() >= 0.0 && g.y() >= 0.0 && g.x() < double(geometry.width()) && g.y() < double(geometry.height()))) {
         ++stats.points_ignored;
         return;
       }
@@ -111,8 +117,9 @@ class CloudBandInserter {
     stats.obstacle_cells = hit_cells_.size();
 
     if (params_.clear_free_space) {
-      const Eigen::Vector2d sensor = grid.world_to_grid(T_map_sensor.translation().x(), T_map_sensor.translation().y());
-      const double w = grid.width(), h = grid.height();
+      const Eigen::Vector2d sensor =
+          geometry.to_grid(T_map_sensor.translation().x(), T_map_sensor.translation().y());
+      const double w = geometry.width(), h = geometry.height();
       for (const std::uint32_t cell : hit_cells_) {
         const Eigen::Vector2d end(double(cell % width) + 0.5, double(cell / width) + 0.5);
         const Eigen::Vector2d d = end - sensor;
@@ -120,7 +127,7 @@ class CloudBandInserter {
         if (!detail::clip_segment(sensor, d, w, h, t0, t1)) continue;
         const Eigen::Vector2d a = sensor + t0 * d;
         traverse_cells(a, end, [&](int i, int j) {
-          if (!grid.contains(i, j)) return true;  // the clipped start may sit on the border
+          if (!geometry.contains(i, j)) return true;  // the clipped start may sit on the border
           const std::size_t c = std::size_t(j) * width + std::size_t(i);
           if (stamps_[c] == hit_stamp_ || stamps_[c] == free_stamp_) return true;
           stamps_[c] = free_stamp_;
@@ -139,8 +146,7 @@ class CloudBandInserter {
  private:
   // Two stamp values per frame mark "obstacle this frame" and "cleared this
   // frame", so the per-cell buffer is never wiped between frames.
-  void start_frame(const OccupancyGrid& grid) {
-    const std::size_t n = std::size_t(grid.width()) * std::size_t(grid.height());
+  void start_frame(std::size_t n) {
     if (stamps_.size() != n || free_stamp_ >= 0xFFFFFFF0u) {
       stamps_.assign(n, 0);
       free_stamp_ = 0;

@@ -103,9 +103,11 @@ inline Pose2 pose(const Record& r, const char* key) {
 
 /// Writes `set` as map files: the index at index_path and, beside it, for
 /// each floor `floor_<id>.yaml` and `floor_<id>.pgm` (write_map: trinary
-/// cells, so log-odds between the thresholds read back as unknown).
+/// cells, so log-odds between the thresholds read back as unknown), for a
+/// set of any grid type (write_map reads it through the Grid concept).
 /// \throw travkit::Error when a file cannot be written.
-inline void write_floor_maps(const FloorMapSet& set, const std::string& index_path) {
+template <class Grid>
+void write_floor_maps(const BasicFloorMapSet<Grid>& set, const std::string& index_path) {
   const std::filesystem::path index(index_path);
   const std::filesystem::path dir = index.parent_path();
   std::ostringstream text;

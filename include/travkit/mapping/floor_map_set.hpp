@@ -17,19 +17,14 @@
 #include "travkit/floors/sample_guard.hpp"
 #include "travkit/mapping/cloud_insertion.hpp"
 #include "travkit/mapping/floor_link.hpp"
+#include "travkit/mapping/floor_map.hpp"
 #include "travkit/mapping/floor_map_set_params.hpp"
 #include "travkit/mapping/occupancy_grid.hpp"
 #include "travkit/mapping/pose_history.hpp"
 #include "travkit/mapping/scan_insertion.hpp"
+#include "travkit/mapping/writable_grid.hpp"
 
 namespace travkit::mapping {
-
-/// One floor's map.
-struct FloorMap {
-  int id = 0;            ///< the estimator's floor id
-  double height_m = 0.0; ///< [m] above the first floor the set met, up positive
-  OccupancyGrid grid;
-};
 
 /// Counts since construction.
 struct FloorMapSetStats {
@@ -47,8 +42,12 @@ struct FloorMapSetStats {
 };
 
 /// The floors of a building as the barometer tells them apart, each with
-/// its own OccupancyGrid (the insertion functions take that type, so the
-/// set is not templated on the grid), and the links between them.
+/// its own grid, and the links between them. Grid is any WritableGrid
+/// (mapping/writable_grid.hpp), since scans and clouds are inserted into
+/// it; FloorMapSet is the set of travkit's OccupancyGrid. A new floor's
+/// grid comes from the FloorGridMaker given to the constructor, by default
+/// the grid type's (width, height, resolution, origin, LogOddsParams)
+/// constructor, and must have the params' geometry.
 ///
 /// Feed update() every estimate of BarometricFloorEstimator with the time
 /// the estimator was given and the robot's planar pose then. Poses are in
@@ -82,12 +81,29 @@ struct FloorMapSetStats {
 /// level's plateau, which trail the motion by the filter's lag and more.
 /// Transitions after or cut by a gap (after_gap, ended_by_gap) change
 /// floors but make no link: the way taken was not observed.
-class FloorMapSet {
+template <class Grid>
+class BasicFloorMapSet {
+  static_assert(is_writable_grid_v<Grid>,
+                "the floor grid type needs the Grid concept and update_hit(i, j), update_miss(i, j); "
+                "see travkit/mapping/writable_grid.hpp");
+
  public:
+  using Map = BasicFloorMap<Grid>;
+
+  /// With the grid type's own constructor making each new floor's grid.
   /// \throw travkit::Error when params fail validate().
-  explicit FloorMapSet(const FloorMapSetParams& params = {})
-      : params_((params.validate(), params)), history_(params.pose_history_s, params.max_history_poses),
-        cloud_(params.cloud_band) {}
+  explicit BasicFloorMapSet(const FloorMapSetParams& params = {})
+      : BasicFloorMapSet(params, default_floor_grid_maker<Grid>()) {}
+
+  /// With `make_grid` making each new floor's grid.
+  /// \throw travkit::Error when params fail validate() or make_grid is empty;
+  ///        later, from update() or finish(), when a grid it made has
+  ///        another geometry than the params' (the call then changes nothing).
+  BasicFloorMapSet(const FloorMapSetParams& params, FloorGridMaker<Grid> make_grid)
+      : params_((params.validate(), params)), make_grid_(std::move(make_grid)),
+        history_(params.pose_history_s, params.max_history_poses), cloud_(params.cloud_band) {
+    if (!make_grid_) travkit::detail::throw_error("FloorMapSet: the grid maker is empty");
+  }
 
   /// One estimate, for the sample at t_s [s] (the time given to the
   /// estimator), and the robot's pose then, if known. Estimates of rejected
@@ -127,6 +143,13 @@ class FloorMapSet {
       if (!pose) throw_error("FloorMapSet::update: the transition reported at ", t_s, " s comes without a pose");
       check_transition(*estimate.transition, t_s);
     }
+    // Made (and checked) before anything changes: a failing maker leaves the set as it was.
+    std::vector<std::pair<int, Grid>> made;
+    if (estimate.transition) {
+      make_missing(estimate.transition->from_floor, made);
+      make_missing(estimate.transition->to_floor, made);
+    }
+    if (estimate.state == floors::FloorState::kOnFloor) make_missing(*estimate.floor, made);
     last_t_s_ = t_s;
     ++stats_.samples;
     if (pose) {
@@ -134,11 +157,11 @@ class FloorMapSet {
     } else {
       ++stats_.samples_without_pose;
     }
-    if (estimate.transition) take(*estimate.transition);
+    if (estimate.transition) take(*estimate.transition, made);
     state_ = estimate.state;
     current_.reset();
     if (state_ == floors::FloorState::kOnFloor) {
-      if (floors_.count(*estimate.floor) == 0) add_empty_floor(*estimate.floor, 0.0);  // the first floor
+      if (floors_.count(*estimate.floor) == 0) add_made_floor(*estimate.floor, 0.0, made);  // the first floor
       current_ = estimate.floor;
     }
   }
@@ -152,7 +175,10 @@ class FloorMapSet {
     if (!last) return;
     if (!last_t_s_) travkit::detail::throw_error("FloorMapSet::finish: a transition before any sample");
     check_transition(*last, *last_t_s_);
-    take(*last);
+    std::vector<std::pair<int, Grid>> made;
+    make_missing(last->from_floor, made);
+    make_missing(last->to_floor, made);
+    take(*last, made);
     state_ = floors::FloorState::kOnFloor;
     current_ = last->to_floor;
   }
@@ -163,7 +189,7 @@ class FloorMapSet {
   std::optional<InsertionStats> insert_scan(const LaserScan& scan, const Pose2& T_map_sensor,
                                             const InsertionParams& params = {}) {
     if (!is_finite(T_map_sensor)) travkit::detail::throw_error("FloorMapSet::insert_scan: T_map_sensor must be finite");
-    OccupancyGrid* grid = current_grid_or_refuse();
+    Grid* grid = current_grid_or_refuse();
     if (!grid) return std::nullopt;
     ++stats_.scans_inserted;
     return mapping::insert_scan(*grid, scan, T_map_sensor, params);
@@ -178,7 +204,7 @@ class FloorMapSet {
     if (!is_finite(T_map_sensor)) {
       travkit::detail::throw_error("FloorMapSet::insert_cloud: T_map_sensor has a non-finite entry");
     }
-    OccupancyGrid* grid = current_grid_or_refuse();
+    Grid* grid = current_grid_or_refuse();
     if (!grid) return std::nullopt;
     ++stats_.clouds_inserted;
     return cloud_.insert(*grid, cloud, T_map_sensor);
@@ -187,19 +213,12 @@ class FloorMapSet {
   /// A floor restored from files, with its grid.
   /// \throw travkit::Error when the id exists or the grid's geometry is
   ///        not the params' (resolution, size, origin), or height_m is not finite.
-  void add_floor(int id, double height_m, OccupancyGrid grid) {
+  void add_floor(int id, double height_m, Grid grid) {
     using travkit::detail::throw_error;
     if (floors_.count(id) != 0) throw_error("FloorMapSet::add_floor: floor ", id, " exists already");
     if (!std::isfinite(height_m)) throw_error("FloorMapSet::add_floor: floor ", id, " height must be finite");
-    const Pose2& o = grid.origin();
-    if (grid.width() != params_.width_cells || grid.height() != params_.height_cells ||
-        grid.resolution() != params_.resolution_m || o.x != params_.origin.x || o.y != params_.origin.y ||
-        o.yaw != params_.origin.yaw) {
-      throw_error("FloorMapSet::add_floor: floor ", id, " grid (", grid.width(), " x ", grid.height(), " at ",
-                  grid.resolution(), " m) differs from the set's geometry (", params_.width_cells, " x ",
-                  params_.height_cells, " at ", params_.resolution_m, " m, same origin)");
-    }
-    floors_.emplace(id, FloorMap{id, height_m, std::move(grid)});
+    check_floor_geometry(grid, params_, id, "FloorMapSet::add_floor");
+    floors_.emplace(id, Map{id, height_m, std::move(grid)});
   }
 
   /// A link restored from files.
@@ -221,9 +240,9 @@ class FloorMapSet {
   /// The current floor: set while on a floor, none on stairs or unknown.
   [[nodiscard]] std::optional<int> current_floor() const noexcept { return current_; }
   [[nodiscard]] floors::FloorState state() const noexcept { return state_; }
-  [[nodiscard]] const std::map<int, FloorMap>& floors() const noexcept { return floors_; }
+  [[nodiscard]] const std::map<int, Map>& floors() const noexcept { return floors_; }
   /// The floor `id`, or nullptr when the set has not met it.
-  [[nodiscard]] const FloorMap* find_floor(int id) const noexcept {
+  [[nodiscard]] const Map* find_floor(int id) const noexcept {
     const auto it = floors_.find(id);
     return it == floors_.end() ? nullptr : &it->second;
   }
@@ -255,16 +274,16 @@ class FloorMapSet {
     }
   }
 
-  void take(const floors::FloorTransition& e) {
+  void take(const floors::FloorTransition& e, std::vector<std::pair<int, Grid>>& made) {
     ++stats_.transitions;
-    const FloorMap* from = find_floor(e.from_floor);
-    const FloorMap* to = find_floor(e.to_floor);
+    const Map* from = find_floor(e.from_floor);
+    const Map* to = find_floor(e.to_floor);
     if (!from) {
-      add_empty_floor(e.from_floor, to ? to->height_m - e.height_change_m : 0.0);
+      add_made_floor(e.from_floor, to ? to->height_m - e.height_change_m : 0.0, made);
       ++stats_.floors_without_visit;
       from = find_floor(e.from_floor);
     }
-    if (!to) add_empty_floor(e.to_floor, from->height_m + e.height_change_m);
+    if (!to) add_made_floor(e.to_floor, from->height_m + e.height_change_m, made);
     const std::optional<Pose2> left = pose_at(e.t_departure_s, e.t_start_s);
     const std::optional<Pose2> arrived = pose_at(e.t_arrival_s, e.t_end_s);
     if (e.after_gap || e.ended_by_gap || !left || !arrived) {
@@ -286,13 +305,27 @@ class FloorMapSet {
     return history_.at(sample_s, params_.max_pose_age_s);
   }
 
-  void add_empty_floor(int id, double height_m) {
-    floors_.emplace(id, FloorMap{id, height_m,
-                                 OccupancyGrid(params_.width_cells, params_.height_cells, params_.resolution_m,
-                                               params_.origin, params_.log_odds)});
+  /// Appends floor `id`'s new grid to `made` unless the set or `made` has it.
+  void make_missing(int id, std::vector<std::pair<int, Grid>>& made) const {
+    if (floors_.count(id) != 0) return;
+    for (const auto& m : made) {
+      if (m.first == id) return;
+    }
+    Grid grid = make_grid_(params_, id);
+    check_floor_geometry(grid, params_, id, "FloorMapSet: the grid maker's");
+    made.emplace_back(id, std::move(grid));
   }
 
-  OccupancyGrid* current_grid_or_refuse() noexcept {
+  void add_made_floor(int id, double height_m, std::vector<std::pair<int, Grid>>& made) {
+    for (auto& m : made) {
+      if (m.first == id) {
+        floors_.emplace(id, Map{id, height_m, std::move(m.second)});
+        return;
+      }
+    }
+  }
+
+  Grid* current_grid_or_refuse() noexcept {
     if (!current_) {
       ++(state_ == floors::FloorState::kOnStairs ? stats_.refused_on_stairs : stats_.refused_unknown);
       return nullptr;
@@ -301,14 +334,18 @@ class FloorMapSet {
   }
 
   FloorMapSetParams params_;
+  FloorGridMaker<Grid> make_grid_;
   PoseHistory history_;
   CloudBandInserter cloud_;
-  std::map<int, FloorMap> floors_;
+  std::map<int, Map> floors_;
   FloorLinks links_;
   std::optional<int> current_;
   floors::FloorState state_ = floors::FloorState::kUnknown;
   std::optional<double> last_t_s_;
   FloorMapSetStats stats_;
 };
+
+/// The floor-map set of travkit's OccupancyGrid.
+using FloorMapSet = BasicFloorMapSet<OccupancyGrid>;
 
 }  // namespace travkit::mapping

@@ -1,6 +1,7 @@
 #pragma once
-// Ray casting of a planar laser scan into an OccupancyGrid: exact cell
-// traversal (Amanatides & Woo 1987) and the free / occupied update rules.
+// Ray casting of a planar laser scan into an occupancy grid (travkit's
+// OccupancyGrid or any WritableGrid): exact cell traversal (Amanatides &
+// Woo 1987) and the free / occupied update rules.
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include "travkit/core/laser_scan.hpp"
 #include "travkit/core/pose.hpp"
 #include "travkit/mapping/occupancy_grid.hpp"
+#include "travkit/mapping/writable_grid.hpp"
 
 namespace travkit::mapping {
 
@@ -132,19 +134,26 @@ namespace detail {
 /// ignored and counted. Rays leaving the grid stop at its border; a hit
 /// outside is not marked. Any finite range is safe, however large (a 1e12 m
 /// beam with range_max = inf clears to the border), and so is any finite
-/// pose, however far from the grid. Allocates nothing.
+/// pose, however far from the grid. Allocates nothing. `grid` is any
+/// WritableGrid (mapping/writable_grid.hpp): each cell update is one
+/// update_hit or update_miss call, for a cell inside the grid.
 /// \throw travkit::Error when params are invalid, the scan's header fails
-///        LaserScan::check_header, or T_map_sensor is not finite.
-inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, const Pose2& T_map_sensor,
-                                  const InsertionParams& params = {}) {
+///        LaserScan::check_header, T_map_sensor is not finite, or the
+///        grid's geometry fails check_grid.
+template <class Grid>
+InsertionStats insert_scan(Grid& grid, const LaserScan& scan, const Pose2& T_map_sensor,
+                           const InsertionParams& params = {}) {
+  require_writable_grid<Grid>();
   params.validate();
   scan.check_header("insert_scan");
   if (!is_finite(T_map_sensor)) travkit::detail::throw_error("insert_scan: T_map_sensor must be finite");
+  check_grid(grid, "insert_scan");
+  const GridGeometry geometry(grid);
   InsertionStats stats;
-  const Eigen::Vector2d sensor = grid.world_to_grid(T_map_sensor.x, T_map_sensor.y);
-  const double w = grid.width(), h = grid.height();
+  const Eigen::Vector2d sensor = geometry.to_grid(T_map_sensor.x, T_map_sensor.y);
+  const double w = geometry.width(), h = geometry.height();
   const double clear_m = std::min(double(params.no_return_clear_m), double(scan.range_max));
-  const double blind_cells = double(params.clear_from_m) / grid.resolution();
+  const double blind_cells = double(params.clear_from_m) / geometry.resolution();
   const double blind2 = blind_cells * blind_cells;
   for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
     const float r = scan.ranges[k];
@@ -162,8 +171,8 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
     const double length = hit ? double(r) : clear_m;
     if (length <= 0.0) continue;
     const double angle = double(scan.angle(k)) + T_map_sensor.yaw;
-    const Eigen::Vector2d end = grid.world_to_grid(T_map_sensor.x + length * std::cos(angle),
-                                                   T_map_sensor.y + length * std::sin(angle));
+    const Eigen::Vector2d end = geometry.to_grid(T_map_sensor.x + length * std::cos(angle),
+                                                 T_map_sensor.y + length * std::sin(angle));
     const Eigen::Vector2d d = end - sensor;
     double t0 = 0.0, t1 = 1.0;
     if (!(d.allFinite() && detail::clip_segment(sensor, d, w, h, t0, t1))) {
@@ -194,7 +203,7 @@ inline InsertionStats insert_scan(OccupancyGrid& grid, const LaserScan& scan, co
     // first inside one are skipped; one after it means the ray has left.
     bool entered = false;
     traverse_cells(a, b, [&](int i, int j) {
-      if (!grid.contains(i, j)) return !entered;
+      if (!geometry.contains(i, j)) return !entered;
       entered = true;
       const bool is_end = end_inside && i == end_i && j == end_j;
       if (is_end && hit) {
@@ -247,17 +256,22 @@ inline std::size_t clear_footprint(OccupancyGrid& grid, double x, double y, doub
 /// 0.5 m, where a VLP-16's lowest ring passes over the hole, and ordinary
 /// insertion would clear it again. A depth of a few decimetres covers the
 /// stretch between PFF's wall (the last floor return) and the true edge.
-/// Returns the number of cell updates. Hits are read by core/range_reading.hpp.
+/// Returns the number of cell updates (cells inside the grid). Hits are
+/// read by core/range_reading.hpp. `grid` is any WritableGrid.
 /// \throw travkit::Error unless depth_m is finite and >= 0, the scan's header
-///        passes LaserScan::check_header and T_map_sensor is finite.
-template <class Keep>
-std::size_t mark_hits(OccupancyGrid& grid, const LaserScan& scan, const Pose2& T_map_sensor, Keep&& keep,
+///        passes LaserScan::check_header, T_map_sensor is finite and the
+///        grid's geometry passes check_grid.
+template <class Grid, class Keep>
+std::size_t mark_hits(Grid& grid, const LaserScan& scan, const Pose2& T_map_sensor, Keep&& keep,
                       double depth_m = 0.0) {
+  require_writable_grid<Grid>();
   if (!(std::isfinite(depth_m) && depth_m >= 0.0)) {
     travkit::detail::throw_error("mark_hits: depth_m = ", depth_m, " m must be finite and >= 0");
   }
   scan.check_header("mark_hits");
   if (!is_finite(T_map_sensor)) travkit::detail::throw_error("mark_hits: T_map_sensor must be finite");
+  check_grid(grid, "mark_hits");
+  const GridGeometry geometry(grid);
   std::size_t marked = 0;
   for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
     const float r = scan.ranges[k];
@@ -265,17 +279,19 @@ std::size_t mark_hits(OccupancyGrid& grid, const LaserScan& scan, const Pose2& T
     const double angle = double(scan.angle(k)) + T_map_sensor.yaw;
     const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
     const Eigen::Vector2d origin(T_map_sensor.x, T_map_sensor.y);
-    const Eigen::Vector2d a = grid.world_to_grid((origin + double(r) * dir).x(), (origin + double(r) * dir).y());
+    const Eigen::Vector2d a = geometry.to_grid((origin + double(r) * dir).x(), (origin + double(r) * dir).y());
     const Eigen::Vector2d b =
-        grid.world_to_grid((origin + (double(r) + depth_m) * dir).x(), (origin + (double(r) + depth_m) * dir).y());
+        geometry.to_grid((origin + (double(r) + depth_m) * dir).x(), (origin + (double(r) + depth_m) * dir).y());
     // Far outside the grid the int cell indices of traverse_cells could
     // overflow; such beams cannot mark anything anyway.
-    const double limit = 4.0 * double(grid.width() + grid.height());
+    const double limit = 4.0 * double(geometry.width() + geometry.height());
     if (!(std::abs(a.x()) < limit && std::abs(a.y()) < limit && std::abs(b.x()) < limit && std::abs(b.y()) < limit)) {
       continue;
     }
     traverse_cells(a, b, [&](int i, int j) {
-      if (grid.update_hit(i, j)) ++marked;
+      if (!geometry.contains(i, j)) return true;
+      grid.update_hit(i, j);
+      ++marked;
       return true;
     });
   }
