@@ -179,13 +179,7 @@ TEST_CASE("FloorMapSet: a grid maker must be given and keep the set's geometry",
   CHECK(upstairs_broken.stats().samples == 2);
   CHECK(upstairs_broken.stats().transitions == 0);
   CHECK(upstairs_broken.state() == FloorState::kOnStairs);
-  FloorTransition last;
-  last.from_floor = 0;
-  last.to_floor = 1;
-  last.t_start_s = 0.0;
-  last.t_end_s = 1.0;
-  last.height_change_m = 3.0;
-  CHECK_THROWS_WITH(upstairs_broken.finish(last), Catch::Contains("floor 1"));
+  CHECK_THROWS_WITH(upstairs_broken.finish(arrival(0, 1, 0.0, 1.0, 3.0).transition), Catch::Contains("floor 1"));
   CHECK(upstairs_broken.floors().size() == 1);
 }
 
