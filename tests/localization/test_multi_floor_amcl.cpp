@@ -276,18 +276,30 @@ void print(const char* what, const Errors& e) {
 
 const Eigen::Matrix3d kStartCovariance = Eigen::Vector3d(0.1 * 0.1, 0.1 * 0.1, 0.05 * 0.05).asDiagonal();
 
+// Seeds 1..last: a localiser with `particles` started at floor 0's first
+// route pose, driven over the trip (with or without the floor events),
+// its errors printed for a failing check, and check(loc, trip) run with
+// the seed in its messages.
+template <class Check>
+void for_each_seeded_trip(const FloorMapSet& maps, std::size_t particles, const MultiFloorAmclParams& params,
+                          bool floor_events, std::uint64_t last, Check&& check) {
+  for (std::uint64_t seed = 1; seed <= last; ++seed) {
+    Localiser loc(maps, amcl_params(particles), params, seed);
+    loc.initialize(0, floor0_route(maps.find_floor(0)->grid).front(), kStartCovariance);
+    const Trip trip = drive(loc, maps, floor_events, seed);
+    print("floor 0", trip.floor0);
+    print("floor 1", trip.floor1);
+    INFO("seed " << seed);
+    check(loc, trip);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("MultiFloorAmcl switches to floor 1's map at the stairs' landing and tracks there",
           "[localization][amcl][floors]") {
   const FloorMapSet maps = building(true);
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    Localiser loc(maps, amcl_params(2000), {}, seed);
-    loc.initialize(0, floor0_route(maps.find_floor(0)->grid).front(), kStartCovariance);
-    const Trip trip = drive(loc, maps, true, seed);
-    print("floor 0", trip.floor0);
-    print("floor 1", trip.floor1);
-    INFO("seed " << seed);
+  for_each_seeded_trip(maps, 2000, MultiFloorAmclParams{}, true, 3, [&](const Localiser& loc, const Trip& trip) {
     // Floor 0: the tracking of test_amcl.cpp.
     REQUIRE(trip.floor0.rms_m <= 0.10);
     REQUIRE(trip.floor0.rms_deg <= 3.0);
@@ -313,24 +325,18 @@ TEST_CASE("MultiFloorAmcl switches to floor 1's map at the stairs' landing and t
     REQUIRE(trip.floor1.updates > 100);
     REQUIRE(trip.floor1.rms_m <= 0.10);
     REQUIRE(trip.floor1.rms_deg <= 3.0);
-  }
+  });
 }
 
 TEST_CASE("MultiFloorAmcl that is not told of the climb is lost on floor 1", "[localization][amcl][floors]") {
   // The control of the case above: the same trips, the floor events withheld,
   // so floor 0's map is matched to floor 1's scans.
   const FloorMapSet maps = building(true);
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    Localiser loc(maps, amcl_params(2000), {}, seed);
-    loc.initialize(0, floor0_route(maps.find_floor(0)->grid).front(), kStartCovariance);
-    const Trip trip = drive(loc, maps, false, seed);
-    print("floor 0", trip.floor0);
-    print("floor 1", trip.floor1);
-    INFO("seed " << seed);
+  for_each_seeded_trip(maps, 2000, MultiFloorAmclParams{}, false, 3, [&](const Localiser& loc, const Trip& trip) {
     REQUIRE(trip.floor0.rms_m <= 0.10);
     REQUIRE(loc.current_floor() == 0);
     REQUIRE(trip.floor1.rms_m > 0.10);
-  }
+  });
 }
 
 TEST_CASE("MultiFloorAmcl without replay moves the link's end on by the odometry since the landing",
@@ -338,12 +344,7 @@ TEST_CASE("MultiFloorAmcl without replay moves the link's end on by the odometry
   const FloorMapSet maps = building(true);
   MultiFloorAmclParams params;
   params.max_replay_scans = 0;
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    Localiser loc(maps, amcl_params(2000), params, seed);
-    loc.initialize(0, floor0_route(maps.find_floor(0)->grid).front(), kStartCovariance);
-    const Trip trip = drive(loc, maps, true, seed);
-    print("floor 1", trip.floor1);
-    INFO("seed " << seed);
+  for_each_seeded_trip(maps, 2000, params, true, 3, [&](const Localiser& loc, const Trip& trip) {
     REQUIRE(loc.status().entry == FloorEntry::kAtLink);
     REQUIRE(loc.stats().arrivals_moved_by_odometry == 1);
     REQUIRE(loc.stats().arrivals_replayed == 0);
@@ -351,18 +352,12 @@ TEST_CASE("MultiFloorAmcl without replay moves the link's end on by the odometry
     // 1.5 m of dead reckoning is well inside the arrival's spread.
     REQUIRE(trip.floor1.rms_m <= 0.10);
     REQUIRE(trip.floor1.rms_deg <= 3.0);
-  }
+  });
 }
 
 TEST_CASE("MultiFloorAmcl starts globally on floor 1 when no link is known", "[localization][amcl][floors]") {
   const FloorMapSet maps = building(false);
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    Localiser loc(maps, amcl_params(kGlobalParticles), {}, seed);
-    loc.initialize(0, floor0_route(maps.find_floor(0)->grid).front(), kStartCovariance);
-    const Trip trip = drive(loc, maps, true, seed);
-    print("floor 0", trip.floor0);
-    print("floor 1", trip.floor1);
-    INFO("seed " << seed);
+  const auto converged = [&](const Localiser& loc, const Trip& trip) {
     REQUIRE(loc.status().entry == FloorEntry::kGlobalNoLink);
     REQUIRE(loc.status().floor == 1);
     REQUIRE_FALSE(loc.status().link);
@@ -377,7 +372,8 @@ TEST_CASE("MultiFloorAmcl starts globally on floor 1 when no link is known", "[l
     REQUIRE(trip.floor1.updates_after > 80);
     REQUIRE(trip.floor1.rms_after_m <= 0.10);
     REQUIRE(trip.floor1.rms_after_deg <= 3.0);
-  }
+  };
+  for_each_seeded_trip(maps, kGlobalParticles, MultiFloorAmclParams{}, true, 10, converged);
 }
 
 namespace {

@@ -155,7 +155,8 @@ TEST_CASE("FloorMapSet of a user's grid type: its maker makes each floor's grid,
   CHECK(set.stats().clouds_inserted == 1);
 }
 
-TEST_CASE("FloorMapSet: a grid maker must be given and keep the set's geometry", "[mapping][floor_map_set][writable_grid]") {
+TEST_CASE("FloorMapSet: a grid maker must be given and keep the set's geometry",
+          "[mapping][floor_map_set][writable_grid]") {
   using Set = travkit::mapping::BasicFloorMapSet<test_grids::CountGrid>;
   CHECK_THROWS_WITH(Set(small_params(), nullptr), Catch::Contains("grid maker is empty"));
   // small_params' 0.1 m is not a float: the user's grid would be 1.5e-9 m off.

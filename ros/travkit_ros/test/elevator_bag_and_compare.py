@@ -28,12 +28,12 @@ import random
 import subprocess
 import sys
 import threading
-import time
 
 import numpy as np
 import rosbag
 import rosgraph
 import rospy
+from bag_play import play_bag, wait_connected
 from sensor_msgs.msg import FluidPressure, Imu
 from std_msgs.msg import String
 
@@ -226,23 +226,15 @@ def main():
             got.append(m.data)
 
     sub = rospy.Subscriber(args.ns + "/elevator_rides", String, on_ride, queue_size=None)
-    deadline = time.monotonic() + 20.0
-    while sub.get_num_connections() == 0 and time.monotonic() < deadline:
-        time.sleep(0.05)
-    if sub.get_num_connections() == 0:
+    if not wait_connected([sub]):
         print("FAIL: %s/elevator_rides did not connect within 20 s" % args.ns)
         return 1
-    start = time.monotonic()
-    subprocess.run(["rosbag", "play", "-q", "-d", "2", "-r", repr(args.rate), args.bag], check=True,
-                   stdout=subprocess.DEVNULL, timeout=120)
-    deadline = time.monotonic() + 10.0
-    while time.monotonic() < deadline:
+
+    def all_arrived():
         with lock:
-            if len(got) >= len(expected):
-                break
-        time.sleep(0.05)
-    time.sleep(0.5)  # anything more would be a surplus
-    print("elevator test: played in %.1f s" % (time.monotonic() - start))
+            return len(got) >= len(expected)
+
+    print("elevator test: played in %.1f s" % play_bag(args.bag, args.rate, all_arrived))
     with lock:
         got = list(got)
     if got != expected:

@@ -19,10 +19,10 @@ import os
 import subprocess
 import sys
 import threading
-import time
 
 import rosbag
 import rospy
+from bag_play import play_bag, wait_connected
 from sensor_msgs.msg import FluidPressure
 from std_msgs.msg import Float64, Int32, String
 
@@ -116,27 +116,16 @@ def main():
     subs = [rospy.Subscriber("/floor_events", String, on_event, queue_size=None),
             rospy.Subscriber("/floor", Int32, on_floor, queue_size=None),
             rospy.Subscriber("/floor_height", Float64, on_height, queue_size=None)]
-    deadline = time.monotonic() + 20.0
-    while any(s.get_num_connections() == 0 for s in subs) and time.monotonic() < deadline:
-        time.sleep(0.05)
-    if any(s.get_num_connections() == 0 for s in subs):
+    if not wait_connected(subs):
         print("FAIL: floor_node's topics did not connect within 20 s")
         return 1
 
-    # -d: after advertising /pressure, give floor_node time to connect
-    # before the first message, or the first samples would be lost.
-    start = time.monotonic()
-    subprocess.run(["rosbag", "play", "-q", "-d", "2", "-r", repr(args.rate), args.bag], check=True,
-                   stdout=subprocess.DEVNULL, timeout=120)
-    deadline = time.monotonic() + 10.0
-    while time.monotonic() < deadline:
+    def all_arrived():
         with lock:
-            if len(floors) >= expected_floor_messages and len(heights) >= expected_floor_messages \
-                    and len(events) >= len(expected_events):
-                break
-        time.sleep(0.05)
-    time.sleep(0.5)  # anything more would be a surplus
-    print("floor test: played in %.1f s" % (time.monotonic() - start))
+            return len(floors) >= expected_floor_messages and len(heights) >= expected_floor_messages \
+                and len(events) >= len(expected_events)
+
+    print("floor test: played in %.1f s" % play_bag(args.bag, args.rate, all_arrived))
 
     failures = 0
     with lock:

@@ -31,6 +31,7 @@ from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 
+from bag_play import wait_connected
 from scan_messages import depth_messages, parse_stats, read_pcd, reference, same_ranges
 
 # base_link -> velodyne for the tf part: off-centre, turned and slightly
@@ -80,15 +81,6 @@ class Collector:
     def stats(self):
         with self.lock:
             return list(self.lines)
-
-
-def wait_connected(items, timeout_s=20.0):
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if all(i.get_num_connections() > 0 for i in items):
-            return True
-        time.sleep(0.05)
-    return False
 
 
 def check_scans(name, collector, stamps, expected, frame_id, failures, hits_range, min_hits):
