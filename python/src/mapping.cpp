@@ -207,7 +207,9 @@ void bind_files(py::module_& m) {
   m.def("read_map", &mp::read_map, py::arg("yaml_path"), py::arg("params") = mp::LogOddsParams{},
         "Reads a map_server YAML and its image. Raises travkit.Error naming a bad key, value or image.");
   m.def("write_map", &mp::write_map<OccupancyGrid>, py::arg("grid"), py::arg("yaml_path"),
-        "Writes yaml_path and, beside it, the .pgm as map_saver does (254 free, 0 occupied, 205 unknown).");
+        py::arg("mode") = mp::MapMode::kTrinary,
+        "Writes yaml_path and, beside it, the .pgm: TRINARY as map_saver does (254 free, 0 occupied, 205 "
+        "unknown), RAW each known cell's probability as a percent (255 unknown). Raises travkit.Error for SCALE.");
 }
 
 void bind_traversable(py::module_& m) {

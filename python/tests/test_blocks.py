@@ -107,6 +107,15 @@ def test_grid_views_scan_insertion_and_map_files(tmp_path):
     back = mp.read_map(str(path))
     assert np.array_equal(back.grid.states(), grid.states())
     assert back.metadata.resolution == pytest.approx(0.05)
+    raw_path = tmp_path / "raw.yaml"
+    mp.write_map(grid, str(raw_path), mp.MapMode.RAW)
+    raw = mp.read_map(str(raw_path))
+    assert raw.metadata.mode == mp.MapMode.RAW
+    assert np.array_equal(raw.grid.observed, grid.observed)
+    known = grid.observed.astype(bool)
+    assert np.max(np.abs(raw.grid.probabilities()[known] - grid.probabilities()[known])) <= 0.005 + 1e-6
+    with pytest.raises(travkit.Error, match="kRaw"):
+        mp.write_map(grid, str(raw_path), mp.MapMode.SCALE)
     with pytest.raises(travkit.Error, match="cannot open"):
         mp.read_map(str(tmp_path / "missing.yaml"))
 

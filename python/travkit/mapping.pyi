@@ -283,8 +283,8 @@ class MapFile:
 def read_map(yaml_path: str, params: LogOddsParams = ...) -> MapFile:
     """Reads a map_server YAML and its image. Raises travkit.Error naming a bad key, value or image."""
 
-def write_map(grid: OccupancyGrid, yaml_path: str) -> None:
-    """Writes yaml_path and, beside it, the .pgm as map_saver does (254 free, 0 occupied, 205 unknown)."""
+def write_map(grid: OccupancyGrid, yaml_path: str, mode: MapMode = ...) -> None:
+    """Writes yaml_path and, beside it, the .pgm: TRINARY as map_saver does (254 free, 0 occupied, 205 unknown), RAW each known cell's probability as a percent (255 unknown). Raises travkit.Error for SCALE."""
 
 class TraversableResult:
     """What one traversable-area query found."""

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -120,6 +122,29 @@ TEST_CASE("floor maps: write then read gives the same floors, cells and links", 
   FloorMapSet again = read_floor_maps(index.string());
   again.update(100.0, on_floor(2), Pose2{});
   CHECK(again.insert_scan(ring(2.5f), Pose2{}));
+}
+
+TEST_CASE("floor maps in raw mode keep the cells' probabilities", "[mapping][floor_map_files]") {
+  const FloorMapSet saved = three_floors();
+  const std::filesystem::path index = fresh_dir("raw") / "index.yaml";
+  write_floor_maps(saved, index.string(), travkit::mapping::MapMode::kRaw);
+  const FloorMapSet loaded = read_floor_maps(index.string());
+  REQUIRE(loaded.floors().size() == saved.floors().size());
+  std::size_t known = 0;
+  float worst = 0.0f;
+  for (const auto& [id, floor] : saved.floors()) {
+    const auto& back = loaded.find_floor(id)->grid;
+    for (int j = 0; j < floor.grid.height(); ++j) {
+      for (int i = 0; i < floor.grid.width(); ++i) {
+        REQUIRE(back.observed(i, j) == floor.grid.observed(i, j));
+        if (!floor.grid.observed(i, j)) continue;
+        ++known;
+        worst = std::max(worst, std::abs(back.probability(i, j) - floor.grid.probability(i, j)));
+      }
+    }
+  }
+  CHECK(known > 100);
+  CHECK(worst <= 0.005f + 1e-6f);
 }
 
 TEST_CASE("floor maps: a set of a user's grid type is written by the Grid concept", "[mapping][floor_map_files]") {

@@ -2,9 +2,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "travkit/mapping/scan_insertion.hpp"
 
 using travkit::mapping::CellState;
 using travkit::mapping::MapFile;
@@ -87,6 +90,38 @@ TEST_CASE("write_map then read_map preserves every state", "[mapping][map_file]"
   REQUIRE(back.grid.origin().y == 3.25);
   REQUIRE(back.grid.origin().yaw == 0.5);
   REQUIRE(back.grid.to_ros_values() == map.grid.to_ros_values());
+}
+
+TEST_CASE("write_map in raw mode keeps each cell's probability to half a percent", "[mapping][map_file]") {
+  travkit::mapping::OccupancyGrid grid(60, 40, 0.05, travkit::Pose2{-1.5, -1.0, 0.0});
+  travkit::LaserScan scan;
+  scan.range_min = 0.1f;
+  scan.range_max = 5.0f;
+  scan.angle_min = -1.0f;
+  scan.angle_increment = 0.01f;
+  scan.ranges.assign(200, 1.2f);
+  // Evidence of every strength: one scan, then repeats over part of the arc.
+  travkit::mapping::insert_scan(grid, scan, travkit::Pose2{});
+  scan.ranges.resize(80);
+  for (int k = 0; k < 3; ++k) travkit::mapping::insert_scan(grid, scan, travkit::Pose2{0.05, 0.0, 0.0});
+  const std::filesystem::path yaml = temp_dir() / "raw_round_trip.yaml";
+  travkit::mapping::write_map(grid, yaml.string(), travkit::mapping::MapMode::kRaw);
+  const MapFile back = read_map(yaml.string());
+  REQUIRE(back.metadata.mode == travkit::mapping::MapMode::kRaw);
+  std::size_t known = 0, between = 0;
+  for (int j = 0; j < grid.height(); ++j) {
+    for (int i = 0; i < grid.width(); ++i) {
+      REQUIRE(back.grid.observed(i, j) == grid.observed(i, j));
+      if (!grid.observed(i, j)) continue;
+      ++known;
+      REQUIRE(std::abs(back.grid.probability(i, j) - grid.probability(i, j)) <= 0.005f + 1e-6f);
+      between += grid.state(i, j) == CellState::kUnknown ? 1 : 0;  // what trinary mode would lose
+    }
+  }
+  CHECK(known > 500);
+  CHECK(between > 20);
+  CHECK_THROWS_WITH(travkit::mapping::write_map(grid, yaml.string(), travkit::mapping::MapMode::kScale),
+                    Catch::Contains("kRaw"));
 }
 
 TEST_CASE("negate, scale and raw modes follow map_server", "[mapping][map_file]") {

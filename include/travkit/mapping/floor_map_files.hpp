@@ -102,12 +102,15 @@ inline Pose2 pose(const Record& r, const char* key) {
 }  // namespace floor_files_internal
 
 /// Writes `set` as map files: the index at index_path and, beside it, for
-/// each floor `floor_<id>.yaml` and `floor_<id>.pgm` (write_map: trinary
-/// cells, so log-odds between the thresholds read back as unknown), for a
-/// set of any grid type (write_map reads it through the Grid concept).
-/// \throw travkit::Error when a file cannot be written.
+/// each floor `floor_<id>.yaml` and `floor_<id>.pgm` by write_map in
+/// `mode` (kTrinary: as map_saver, so log-odds between the thresholds read
+/// back as unknown; kRaw: each cell's probability to half a percent, so a
+/// set read back maps on where it stopped), for a set of any grid type
+/// (write_map reads it through the Grid concept).
+/// \throw travkit::Error when a file cannot be written, or for kScale.
 template <class Grid>
-void write_floor_maps(const BasicFloorMapSet<Grid>& set, const std::string& index_path) {
+void write_floor_maps(const BasicFloorMapSet<Grid>& set, const std::string& index_path,
+                      MapMode mode = MapMode::kTrinary) {
   const std::filesystem::path index(index_path);
   const std::filesystem::path dir = index.parent_path();
   std::ostringstream text;
@@ -117,7 +120,7 @@ void write_floor_maps(const BasicFloorMapSet<Grid>& set, const std::string& inde
   text << (set.floors().empty() ? "floors: []\n" : "floors:\n");
   for (const auto& [id, floor] : set.floors()) {
     const std::string yaml = "floor_" + std::to_string(id) + ".yaml";
-    write_map(floor.grid, (dir / yaml).string());
+    write_map(floor.grid, (dir / yaml).string(), mode);
     text << "  - id: " << id << "\n    height_m: " << floor.height_m << "\n    map: " << yaml << "\n";
   }
   text << (set.links().empty() ? "links: []\n" : "links:\n");

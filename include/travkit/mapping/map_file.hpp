@@ -186,15 +186,27 @@ inline Pose2 yaml_origin(std::string_view value) {
   return read_map_yaml(text.str(), dir.empty() ? "." : dir, params);
 }
 
-/// Writes yaml_path and, beside it, the same name with .pgm: 254 free,
-/// 0 occupied, 205 unknown, thresholds 0.65 / 0.196, as map_saver does
-/// (205 gives p = 0.19608, just above free_thresh, so it reads back unknown).
-/// Any grid meeting the Grid concept of core/grid.hpp, its cells read by its
-/// own thresholds (travkit::grid_thresholds).
-/// \throw travkit::Error when a file cannot be written or the grid fails check_grid.
+/// Writes yaml_path and, beside it, the same name with .pgm, in one of
+/// map_server's modes:
+/// - kTrinary (default), as map_saver does: 254 free, 0 occupied, 205
+///   unknown, thresholds 0.65 / 0.196 (205 gives p = 0.19608, just above
+///   free_thresh, so it reads back unknown). Cells read by the grid's own
+///   thresholds (travkit::grid_thresholds); what lies between them is lost.
+/// - kRaw: each known cell's P(occupied) as a percent, round(100 p), and
+///   255 for unknown (map_server's raw mode puts the value into the
+///   nav_msgs/OccupancyGrid as is, where 255 is -1); `mode: raw` in the
+///   YAML. The probabilities survive a round trip to half a percent, so a
+///   map read back goes on accumulating evidence where it stopped.
+/// Any grid meeting the Grid concept of core/grid.hpp.
+/// \throw travkit::Error when a file cannot be written, the grid fails
+///        check_grid, or for kScale (read, not written: use kRaw to keep
+///        probabilities).
 template <class Grid>
-void write_map(const Grid& grid, const std::string& yaml_path) {
+void write_map(const Grid& grid, const std::string& yaml_path, MapMode mode = MapMode::kTrinary) {
   check_grid(grid, "write_map");
+  if (mode == MapMode::kScale) {
+    travkit::detail::throw_error("write_map: scale mode is read but not written; kRaw keeps the probabilities");
+  }
   const GridThresholds thresholds = grid_thresholds(grid);
   std::filesystem::path pgm_path(yaml_path);
   pgm_path.replace_extension(".pgm");
@@ -205,8 +217,14 @@ void write_map(const Grid& grid, const std::string& yaml_path) {
   image.pixels.resize(std::size_t(image.width) * image.height);
   for (int j = 0; j < grid.height(); ++j) {
     for (int i = 0; i < grid.width(); ++i) {
-      const CellState s = cell_state(grid, i, j, thresholds);
-      const std::uint16_t v = s == CellState::kFree ? 254 : s == CellState::kOccupied ? 0 : 205;
+      std::uint16_t v = 205;
+      if (mode == MapMode::kRaw) {
+        const float p = float(grid.occupancy(i, j));
+        v = p >= 0.0f && p <= 1.0f ? static_cast<std::uint16_t>(std::lround(100.0f * p)) : 255;
+      } else {
+        const CellState s = cell_state(grid, i, j, thresholds);
+        v = s == CellState::kFree ? 254 : s == CellState::kOccupied ? 0 : 205;
+      }
       image.pixels[std::size_t(grid.height() - 1 - j) * image.width + std::size_t(i)] = v;
     }
   }
@@ -217,6 +235,7 @@ void write_map(const Grid& grid, const std::string& yaml_path) {
   const Pose2 o(grid.origin());
   yaml << "image: " << pgm_path.filename().string() << "\nresolution: " << grid.resolution() << "\norigin: ["
        << o.x << ", " << o.y << ", " << o.yaw << "]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  if (mode == MapMode::kRaw) yaml << "mode: raw\n";
   if (!yaml) travkit::detail::throw_error("write_map: writing '", yaml_path, "' failed");
 }
 
