@@ -9,6 +9,7 @@ endfunction()
 
 travkit_add_benchmark(bench_point_access bench_point_access.cpp)
 travkit_add_benchmark(bench_pff bench_pff.cpp)
+travkit_add_benchmark(bench_pff_stages bench_pff_stages.cpp)
 travkit_add_benchmark(bench_mapping bench_mapping.cpp)
 travkit_add_benchmark(bench_floors bench_floors.cpp)
 travkit_add_benchmark(bench_frontiers bench_frontiers.cpp)
