@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <limits>
-#include <map>
 #include <vector>
 
 #include "pff_baselines.hpp"
@@ -19,13 +18,7 @@ namespace {
 using bench::Row;
 using bench::Sensor;
 
-const bench::Frame& frame(const Row& row) {
-  static std::map<int, bench::Frame> cache;
-  const int key = (row.sensor == Sensor::kCamera ? 1000 : 0) + int(row.fov_deg) * 2 + (row.stairs ? 1 : 0);
-  auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, bench::make_frame(row)).first;
-  return it->second;
-}
+const bench::Frame& frame(const Row& row) { return bench::cached_frame(row); }
 
 template <class Cloud>
 void report(benchmark::State& state, const Cloud& cloud) {

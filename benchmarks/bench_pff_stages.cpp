@@ -11,7 +11,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <map>
 #include <memory>
 
 #include "pff_baselines.hpp"
@@ -25,13 +24,7 @@ using bench::Sensor;
 using travkit::pff::AngleBins;
 using travkit::pff::BlockKernel;
 
-const bench::Frame& frame(const Row& row) {
-  static std::map<int, bench::Frame> cache;
-  const int key = (row.sensor == Sensor::kCamera ? 1000 : 0) + int(row.fov_deg) * 2 + (row.stairs ? 1 : 0);
-  auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, bench::make_frame(row)).first;
-  return it->second;
-}
+const bench::Frame& frame(const Row& row) { return bench::cached_frame(row); }
 
 template <class Cloud>
 void per_point(benchmark::State& state, const Cloud& cloud) {

@@ -2,6 +2,7 @@
 // The frames of the PFF benchmarks: paper 000's Table II rows, simulated.
 // Each is generated once per process, with seeded sensor noise.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,15 @@ inline Frame make_frame(const Row& row) {
                                    frame.camera);
   }
   return frame;
+}
+
+/// make_frame(row), made once per process and row and kept.
+inline const Frame& cached_frame(const Row& row) {
+  static std::map<int, Frame> cache;
+  const int key = (row.sensor == Sensor::kCamera ? 1000 : 0) + int(row.fov_deg) * 2 + (row.stairs ? 1 : 0);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, make_frame(row)).first;
+  return it->second;
 }
 
 }  // namespace bench
